@@ -1,0 +1,37 @@
+#pragma once
+// Sub-commands of the ppsbed program register themselves here at static-initialisation
+// time: one file per command (cmd_model.cpp, cmd_pps.cpp, ...), each with a
+//   static const ppsbed::cli::Registration reg{"name", "help", setupFunction};
+// setupFunction adds its options to the CLI11 sub-command and sets its callback.
+// Errors a command reports to the user are thrown as ppsbed::cli::UsageError (or any
+// std::exception); main prints "ppsbed <cmd>: <message>" and exits with status 2 (bad
+// input) or 1 (failure at run time).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ppsbed::cli {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Command {
+  std::string name;
+  std::string help;
+  std::function<void(CLI::App&)> setup;
+};
+
+std::vector<Command>& registry();
+
+struct Registration {
+  Registration(std::string name, std::string help, std::function<void(CLI::App&)> setup) {
+    registry().push_back({std::move(name), std::move(help), std::move(setup)});
+  }
+};
+
+}  // namespace ppsbed::cli
