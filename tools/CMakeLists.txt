@@ -4,7 +4,7 @@
 file(GLOB PPSBED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ppsbed/*.cpp)
 add_executable(ppsbed ${PPSBED_CLI_SOURCES})
 set(PPSBED_CLI_DEPS)
-foreach(mod config kinematics world pps control perception human clearance render scenarios)
+foreach(mod config msg kinematics world pps control keypoints stereo human clearance render scenarios)
   if(TARGET ppsbed_${mod})
     list(APPEND PPSBED_CLI_DEPS ppsbed_${mod})
     string(TOUPPER ${mod} MOD)
