@@ -1,0 +1,8 @@
+set(clearance_deps ppsbed::human ppsbed::bullet ppsbed::eigen)
+if(TARGET ppsbed_kinematics)
+  list(APPEND clearance_deps ppsbed::kinematics)
+endif()
+ppsbed_add_module(clearance
+  SOURCES clearance.cpp
+  DEPS ${clearance_deps}
+  TESTS clearance_test.cpp)
