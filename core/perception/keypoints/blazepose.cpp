@@ -1,0 +1,73 @@
+#include "core/perception/keypoints/blazepose.hpp"
+
+#include <opencv2/core/utility.hpp>
+#include <stdexcept>
+
+namespace ppsbed::core::keypoints {
+
+void checkBgrImage(const cv::Mat& image) {
+  if (image.empty()) throw std::invalid_argument("keypoints: the image is empty");
+  if (image.type() != CV_8UC3) {
+    throw std::invalid_argument("keypoints: expected an 8-bit 3-channel BGR image, got type " +
+                                std::to_string(image.type()) + " with " +
+                                std::to_string(image.channels()) + " channel(s)");
+  }
+}
+
+BlazePose::BlazePose(const BlazePoseParams& params)
+    : params_(params),
+      detector_(detectorModelPath(poseModelDir(params.model_dir)), params.detector_score_min),
+      landmarks_(landmarkModelPath(poseModelDir(params.model_dir), params.model)) {
+  if (params.threads < 1) throw std::invalid_argument("blazepose: threads must be >= 1");
+  cv::setNumThreads(params.threads);
+}
+
+KeypointsOutput BlazePose::estimate(const KeypointsInput& input) {
+  checkBgrImage(input.left_bgr);
+  const cv::Mat& image = input.left_bgr;
+  KeypointsOutput out;
+  out.keypoints.t = input.t;
+
+  std::optional<LandmarkNetOutput> found;
+  if (tracked_roi_) {
+    auto lm = landmarks_.run(image, *tracked_roi_);
+    out.roi = *tracked_roi_;
+    out.pose_presence = lm.pose_presence;
+    if (lm.pose_presence >= params_.pose_presence_min) found = lm;
+  }
+  if (!found) {
+    tracked_roi_.reset();
+    out.detector_ran = true;
+    const auto detections = detector_.detect(image);
+    if (detections.empty()) return out;
+    const PoseDetection& best = detections.front();
+    out.detection_score = best.score;
+    const Roi roi = roiFromAlignmentPoints(best.keypoints_px[0], best.keypoints_px[1]);
+    auto lm = landmarks_.run(image, roi);
+    out.roi = roi;
+    out.pose_presence = lm.pose_presence;
+    if (lm.pose_presence < params_.pose_presence_min) return out;
+    found = lm;
+  }
+
+  tracked_roi_ = roiFromAlignmentPoints(found->points[33].uv_px, found->points[34].uv_px);
+  out.status = KeypointsStatus::kOk;
+  Landmarks landmarks;
+  for (int i = 0; i < kNumLandmarks; ++i) {
+    landmarks[i] = found->points[i];
+    landmarks[i].uv_px -= Eigen::Vector2d(0.5, 0.5);  // continuous -> pixel-index convention
+  }
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    const Landmark& l = landmarks[kBlazePoseIndexOfKeypoint[k]];
+    Keypoint2D& p = out.keypoints.points[k];
+    p.uv_px = l.uv_px;
+    p.confidence = l.visibility;
+    const bool inside = l.uv_px.x() >= -0.5 && l.uv_px.y() >= -0.5 &&
+                        l.uv_px.x() < image.cols - 0.5 && l.uv_px.y() < image.rows - 0.5;
+    p.valid = inside && l.visibility >= params_.visibility_min && l.uv_px.allFinite();
+  }
+  out.landmarks = landmarks;
+  return out;
+}
+
+}  // namespace ppsbed::core::keypoints

@@ -1,0 +1,53 @@
+#pragma once
+// The BlazePose backend: detector -> rotated ROI -> landmark network -> 33 landmarks -> the
+// paper's 13 keypoints.
+//
+// Tracking (as MediaPipe's pose tracking): after a frame whose pose flag is at least
+// `pose_presence_min`, the next ROI comes from the auxiliary landmarks 33/34 and the detector
+// does not run; when the flag drops below it (tracking lost), the detector runs again in the
+// same frame and the landmark network is retried once on its ROI.
+// A keypoint is valid when its landmark's visibility is at least `visibility_min` and it lies
+// inside the image; its confidence is the visibility.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/perception/keypoints/estimator.hpp"
+#include "core/perception/keypoints/landmark_net.hpp"
+#include "core/perception/keypoints/model_files.hpp"
+#include "core/perception/keypoints/pose_detector.hpp"
+
+namespace ppsbed::core::keypoints {
+
+struct BlazePoseParams {
+  LandmarkModel model = LandmarkModel::kLite;
+  std::string model_dir;            // empty: poseModelDir()'s default
+  int threads = 1;                  // OpenCV threads (cv::setNumThreads, process-wide)
+  double detector_score_min = 0.5;
+  double pose_presence_min = 0.5;
+  double visibility_min = 0.5;
+};
+
+class BlazePose : public Keypoints2DEstimator {
+ public:
+  // Loads both networks; throws ModelFileError naming the missing/corrupt file.
+  explicit BlazePose(const BlazePoseParams& params);
+  KeypointsOutput estimate(const KeypointsInput& input) override;
+  void reset() override { tracked_roi_.reset(); }
+  const char* backendName() const override { return "blazepose"; }
+  // Whether the next frame will be tracked (no detector run).
+  bool tracking() const { return tracked_roi_.has_value(); }
+  const BlazePoseParams& params() const { return params_; }
+
+ private:
+  BlazePoseParams params_;
+  PoseDetector detector_;
+  LandmarkNet landmarks_;
+  std::optional<Roi> tracked_roi_;
+};
+
+// Checks an image for the image backends: throws std::invalid_argument when it is empty or
+// not 8-bit 3-channel BGR.
+void checkBgrImage(const cv::Mat& image);
+
+}  // namespace ppsbed::core::keypoints
