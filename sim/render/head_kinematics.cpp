@@ -1,0 +1,47 @@
+#include "sim/render/head_kinematics.hpp"
+
+namespace ppsbed::sim::render {
+
+std::array<double, 6> headJointValues(const HeadAngles& h) {
+  return {h.neck_pitch,
+          h.neck_roll,
+          h.neck_yaw,
+          h.eyes_tilt,
+          h.version + h.vergence / 2,
+          h.version - h.vergence / 2};
+}
+
+void setHeadJoints(const core::kinematics::RobotModel& robot, const HeadAngles& head,
+                   Eigen::VectorXd& q) {
+  if (q.size() != robot.numPositions()) {
+    throw core::kinematics::ModelError("setHeadJoints: q has " + std::to_string(q.size()) +
+                                       " entries, model '" + robot.name + "' has " +
+                                       std::to_string(robot.numPositions()) + " positions");
+  }
+  const auto values = headJointValues(head);
+  for (std::size_t i = 0; i < kHeadJointNames.size(); ++i) {
+    const auto& joint =
+        robot.joints[static_cast<std::size_t>(robot.jointIndex(kHeadJointNames[i]))];
+    if (joint.movable_index < 0) {
+      throw core::kinematics::ModelError("setHeadJoints: joint '" + joint.name + "' of model '" +
+                                         robot.name + "' is not revolute");
+    }
+    q[joint.movable_index] = values[i];
+  }
+}
+
+EyeChains::EyeChains(const core::kinematics::RobotModel& robot)
+    : left(core::kinematics::makeChain(robot, "root_link", "l_eye_camera")),
+      right(core::kinematics::makeChain(robot, "root_link", "r_eye_camera")) {}
+
+void eyeCameraPoses(const EyeChains& eyes, const Eigen::VectorXd& q, Eigen::Isometry3d& X_RCl,
+                    Eigen::Isometry3d& X_RCr) {
+  core::kinematics::ChainState l(eyes.left), r(eyes.right);
+  core::kinematics::forwardKinematics(eyes.left, l, core::kinematics::chainPositions(eyes.left, q));
+  core::kinematics::forwardKinematics(eyes.right, r,
+                                      core::kinematics::chainPositions(eyes.right, q));
+  X_RCl = l.X_BT;
+  X_RCr = r.X_BT;
+}
+
+}  // namespace ppsbed::sim::render
