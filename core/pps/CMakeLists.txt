@@ -11,4 +11,5 @@ ppsbed_add_module(pps
   SOURCES profile.cpp layout.cpp pps.cpp
   DEPS ppsbed::msg ppsbed::config ppsbed::eigen
   TESTS ${PPS_TESTS}
-  TEST_DEPS ${PPS_TEST_DEPS})
+  TEST_DEPS ${PPS_TEST_DEPS}
+  BENCHMARKS pps_bench.cpp)
