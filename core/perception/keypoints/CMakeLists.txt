@@ -1,8 +1,9 @@
 # 2D human keypoints in the left image: BlazePose through OpenCV DNN, and the oracle2d backend.
 ppsbed_add_module(keypoints
-  SOURCES model_files.cpp roi.cpp pose_detector.cpp landmark_net.cpp blazepose.cpp oracle2d.cpp
+  SOURCES model_files.cpp roi.cpp pose_detector.cpp landmark_net.cpp blazepose.cpp oracle2d.cpp overlay.cpp keypoints_config.cpp image_file.cpp
   DEPS ppsbed::msg ppsbed::config ppsbed::opencv ppsbed::eigen
-  TESTS dummy_unit_test.cpp
+  TESTS roi_test.cpp pose_detector_test.cpp oracle2d_test.cpp delay_line_test.cpp
+        keypoints_config_test.cpp keypoints_badinput_test.cpp
   BENCHMARKS keypoints_bench.cpp)
 
 # Tests that need the converted models (tools/pose/fetch_models) are a second binary labelled

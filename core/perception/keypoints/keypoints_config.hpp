@@ -1,0 +1,37 @@
+#pragma once
+// The `perception.keypoints` section of a scenario: its schema and the factory that builds the
+// configured backend from the resolved node.
+//
+//   backend: blazepose | oracle2d        (default blazepose)
+//   latency_s: 0.0                       applied by the runner (DelayLine), both backends
+//   blazepose: {model: lite|full|heavy, model_dir: "", threads: 1,
+//               detector_score_min: 0.5, pose_presence_min: 0.5, visibility_min: 0.5}
+//   oracle2d:  {noise_px: 1.0, dropout: 0.0, seed: 1}
+// describe(*keypointsSchema()) prints every key with its default and range.
+#include <memory>
+#include <string>
+#include <yaml-cpp/yaml.h>
+
+#include "core/config/schema.hpp"
+#include "core/perception/keypoints/blazepose.hpp"
+#include "core/perception/keypoints/estimator.hpp"
+#include "core/perception/keypoints/oracle2d.hpp"
+
+namespace ppsbed::core::keypoints {
+
+config::NodePtr keypointsSchema();
+
+struct KeypointsConfig {
+  std::string backend = "blazepose";
+  double latency_s = 0.0;
+  BlazePoseParams blazepose;
+  Oracle2DParams oracle;
+};
+
+// Reads a node already resolved against keypointsSchema().
+KeypointsConfig keypointsConfigFromNode(const YAML::Node& resolved);
+
+// Builds the configured backend. A missing or corrupt model file is a ModelFileError.
+std::unique_ptr<Keypoints2DEstimator> makeKeypointsEstimator(const KeypointsConfig& cfg);
+
+}  // namespace ppsbed::core::keypoints
