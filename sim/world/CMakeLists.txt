@@ -1,0 +1,5 @@
+ppsbed_add_module(world
+  SOURCES robot_world.cpp mesh_loader.cpp
+  DEPS ppsbed::kinematics ppsbed::bullet ppsbed::assimp
+  TESTS robot_world_test.cpp mesh_loader_badinput_test.cpp
+  BENCHMARKS world_bench.cpp)

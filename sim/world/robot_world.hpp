@@ -1,0 +1,65 @@
+#pragma once
+// The simulated robot: a URDF (parsed by core/kinematics) as a fixed-base Bullet
+// btMultiBody in a double-precision btMultiBodyDynamicsWorld, stepped at 1 kHz with
+// gravity on.
+//
+// Joints are driven as the iCub's position-direct mode: each revolute joint has a Bullet
+// velocity servo (btMultiBodyJointMotor, an implicit constraint) whose target velocity is
+//     v* = clamp((q_target − q) / servo_time_constant, −v_cap, +v_cap)
+// re-evaluated every physics step, with the motor impulse bounded by the joint's effort
+// limit. Joint limits are Bullet joint-limit constraints.
+//
+// Frames: the robot's root R sits at X_WR in the world W. Bullet works in link centre-of-
+// mass frames (principal axes); everything this class returns is in URDF link frames.
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "core/kinematics/robot_model.hpp"
+
+namespace ppsbed::sim::world {
+
+struct WorldParams {
+  double time_step = 0.001;                  // s (1 kHz)
+  Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};  // m/s²
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.60));
+  double servo_time_constant = 0.005;        // s: how fast the servo closes the position error
+  double velocity_cap = 200.0 * M_PI / 180;  // rad/s: position-direct velocity cap (maintainers' peak)
+  double min_link_mass = 1e-3;               // kg: massless bodies get this (Bullet needs > 0)
+  int solver_iterations = 10;                // Bullet constraint-solver iterations per step
+};
+
+class RobotWorld {
+ public:
+  // Builds the Bullet world from the model; collision meshes are loaded with assimp.
+  // Throws core::kinematics::ModelError for a mesh that cannot be loaded.
+  RobotWorld(const core::kinematics::RobotModel& model, const WorldParams& params = {});
+  ~RobotWorld();
+  RobotWorld(const RobotWorld&) = delete;
+  RobotWorld& operator=(const RobotWorld&) = delete;
+
+  const core::kinematics::RobotModel& model() const { return model_; }
+  const WorldParams& params() const { return params_; }
+
+  // Teleports the joints (no dynamics) and zeroes their velocities; targets follow.
+  void resetJointPositions(const Eigen::VectorXd& q);
+  // Position-direct targets, one per movable joint (configuration order), rad.
+  void setPositionTargets(const Eigen::VectorXd& q_target);
+  // One physics step of params().time_step.
+  void step();
+
+  double time() const { return time_; }
+  Eigen::VectorXd jointPositions() const;
+  Eigen::VectorXd jointVelocities() const;
+  // Pose of every URDF link in W (same indexing as model().links), from Bullet's state.
+  void linkPoses(std::vector<Eigen::Isometry3d>& X_WL) const;
+
+ private:
+  struct Impl;
+  core::kinematics::RobotModel model_;
+  WorldParams params_;
+  std::unique_ptr<Impl> impl_;
+  double time_ = 0.0;
+};
+
+}  // namespace ppsbed::sim::world

@@ -1,0 +1,109 @@
+#include "sim/world/robot_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+namespace kin = ppsbed::core::kinematics;
+using ppsbed::sim::world::RobotWorld;
+using ppsbed::sim::world::WorldParams;
+
+namespace {
+const kin::RobotModel& icub() {
+  static const kin::RobotModel m =
+      kin::loadUrdfFile(std::string(PPSBED_SOURCE_DIR) + "/models/icub/icub_upper_body.urdf");
+  return m;
+}
+Eigen::VectorXd randomConfiguration(const kin::RobotModel& m, std::mt19937_64& rng) {
+  Eigen::VectorXd q(m.numPositions());
+  for (int k = 0; k < q.size(); ++k) {
+    const auto& j = m.joints[m.movable[k]];
+    q[k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+  }
+  return q;
+}
+int index(const kin::RobotModel& m, const std::string& joint) {
+  return m.joints[m.jointIndex(joint)].movable_index;
+}
+}  // namespace
+
+TEST(RobotWorld, BulletLinkPosesEqualCoreFkAt1000Configurations) {
+  RobotWorld world(icub());
+  const Eigen::Isometry3d X_WR = world.params().X_WR;
+  std::mt19937_64 rng(11);
+  std::vector<Eigen::Isometry3d> X_WL, X_RL;
+  double worst_p = 0, worst_r = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Eigen::VectorXd q = randomConfiguration(icub(), rng);
+    world.resetJointPositions(q);
+    world.linkPoses(X_WL);
+    kin::linkPoses(icub(), q, X_RL);
+    for (std::size_t l = 0; l < X_RL.size(); ++l) {
+      const Eigen::Isometry3d X = X_WR * X_RL[l];
+      worst_p = std::max(worst_p, (X.translation() - X_WL[l].translation()).norm());
+      worst_r = std::max(worst_r, Eigen::AngleAxisd(X.linear().transpose() * X_WL[l].linear()).angle());
+    }
+  }
+  EXPECT_LT(worst_p, 1e-9);
+  EXPECT_LT(worst_r, 1e-9);
+}
+
+TEST(RobotWorld, PositionDirectServoReachesTargetUnderGravityWithVelocityCap) {
+  WorldParams p;
+  p.velocity_cap = 30.0 * M_PI / 180;
+  RobotWorld world(icub(), p);
+  Eigen::VectorXd q0 = world.jointPositions();
+  Eigen::VectorXd target = q0;
+  const int elbow = index(icub(), "l_elbow"), sp = index(icub(), "l_shoulder_pitch");
+  target[elbow] = 60.0 * M_PI / 180;
+  target[sp] = -40.0 * M_PI / 180;
+  world.setPositionTargets(target);
+  double max_speed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    world.step();
+    // A step command jolts the distal joints in the very first millisecond (a real
+    // position-direct command arrives smoothed by the minimum-jerk filter); from then on
+    // no joint may exceed the cap.
+    if (i >= 5) max_speed = std::max(max_speed, world.jointVelocities().cwiseAbs().maxCoeff());
+  }
+  EXPECT_NEAR(world.time(), 3.0, 1e-9);
+  EXPECT_NEAR(world.jointPositions()[elbow], target[elbow], 2e-3);
+  EXPECT_NEAR(world.jointPositions()[sp], target[sp], 2e-3);
+  EXPECT_LT(max_speed, p.velocity_cap * 1.05);
+  // 40° at 30°/s takes 1.33 s: after 0.5 s the shoulder is still on its way.
+  RobotWorld w2(icub(), p);
+  w2.setPositionTargets(target);
+  for (int i = 0; i < 500; ++i) w2.step();
+  EXPECT_GT(w2.jointPositions()[sp], target[sp] + 0.1);
+}
+
+TEST(RobotWorld, HoldsItsPoseAgainstGravity) {
+  RobotWorld world(icub());
+  Eigen::VectorXd q = world.jointPositions();
+  q[index(icub(), "l_shoulder_pitch")] = -0.8;
+  q[index(icub(), "l_elbow")] = 1.2;
+  world.resetJointPositions(q);
+  for (int i = 0; i < 1000; ++i) world.step();
+  EXPECT_LT((world.jointPositions() - q).cwiseAbs().maxCoeff(), 2e-3);
+}
+
+TEST(RobotWorld, DeterministicStepping) {
+  auto run = [] {
+    RobotWorld world(icub());
+    Eigen::VectorXd t = world.jointPositions();
+    t[index(icub(), "l_elbow")] = 1.0;
+    world.setPositionTargets(t);
+    for (int i = 0; i < 500; ++i) world.step();
+    return world.jointPositions();
+  };
+  const Eigen::VectorXd a = run(), b = run();
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * a.size()), 0);
+}
+
+TEST(RobotWorld, RejectsNonFiniteTargets) {
+  RobotWorld world(icub());
+  Eigen::VectorXd t = world.jointPositions();
+  t[0] = std::nan("");
+  EXPECT_THROW(world.setPositionTargets(t), std::invalid_argument);
+}
