@@ -16,18 +16,21 @@ Procedure (deterministic, no hand tuning):
   2. The curve is the Parzen estimate of core/pps: Gaussian kernels of sigma = 0.025 m at
      the c_i weighted by v_i, scaled so its maximum over 200 points on [-0.05, 0.45] is 1.
   3. (L, p) minimise the squared errors of the three crossing DISTANCES (found by bisection
-     on the curve) against 0.23, 0.30 and 0.35 m (scipy least_squares from L=0.24, p=2.2).
+     on the curve) against 0.23, 0.30 and 0.35 m: Gauss-Newton with a forward-difference
+     Jacobian and step halving, from L = 0.24 m, p = 2.2 (numpy only).
   4. The bins are rounded to 4 decimals, and the crossings of the rounded table are
      recomputed and written into the file's comment. tests/core/pps/profile_test.cpp checks
      them independently in C++ (each within 1 cm).
 
 Usage: /usr/bin/python3 tools/fit_pps_profile.py [--out models/pps/profiles/hri2018.yaml]
+       /usr/bin/python3 tools/fit_pps_profile.py --check models/pps/profiles/hri2018.yaml
+         (refits and exits 1 unless the file's bins equal the fit's within 2e-4)
 """
 import argparse
 import os
+import sys
 
 import numpy as np
-from scipy.optimize import least_squares
 
 D_MIN, D_MAX, NUM_BINS = -0.05, 0.45, 20
 BIN_WIDTH = (D_MAX - D_MIN) / NUM_BINS
@@ -74,14 +77,46 @@ def residuals(x):
     return [crossing(v, THRESHOLD / (1 + theta)) - d for theta, d in TARGETS]
 
 
+def fit(x0=(0.24, 2.2)):
+    """Gauss-Newton on the crossing residuals (2 parameters, 3 residuals)."""
+    x = np.array(x0, dtype=float)
+    r = np.array(residuals(x))
+    for _ in range(50):
+        h = np.array([1e-6, 1e-5])
+        jac = np.column_stack([(np.array(residuals(x + np.eye(2)[k] * h[k])) - r) / h[k] for k in range(2)])
+        step = np.linalg.lstsq(jac, -r, rcond=None)[0]
+        t = 1.0
+        while t > 1e-4:
+            r_new = np.array(residuals(x + t * step))
+            if r_new @ r_new < r @ r:
+                break
+            t *= 0.5
+        else:
+            break  # no descent: converged
+        x, r = x + t * step, r_new
+        if np.abs(t * step).max() < 1e-10:
+            break
+    return x
+
+
 def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(root, "models", "pps", "profiles", "hri2018.yaml"))
+    ap.add_argument("--check", metavar="FILE", help="verify FILE's bins against a fresh fit")
     args = ap.parse_args()
-    fit = least_squares(residuals, [0.24, 2.2], x_scale=[0.01, 0.1], xtol=1e-12, ftol=1e-12)
-    length, power = fit.x
+    length, power = fit()
     v = np.round(bins(length, power), 4)
+    if args.check:
+        import re
+        text = open(args.check, encoding="ascii").read()
+        m = re.search(r"^bins: \[(.*)\]$", text, re.M)
+        got = np.array([float(x) for x in m.group(1).split(",")]) if m else np.zeros(0)
+        if got.shape != v.shape or np.abs(got - v).max() > 2e-4:
+            print(f"{args.check}: bins differ from the fit {list(v)}; rerun tools/fit_pps_profile.py")
+            return 1
+        print(f"{args.check}: bins match the fit (L = {length:.6f} m, p = {power:.6f})")
+        return 0
     crossings = [crossing(v, THRESHOLD / (1 + theta)) for theta, _ in TARGETS]
     peak = GRID[np.argmax(curve(v, GRID))]
     lines = [
@@ -105,7 +140,8 @@ def main():
     with open(args.out, "w", encoding="ascii") as f:
         f.write("\n".join(lines) + "\n")
     print(f"L = {length:.6f} m, p = {power:.6f}; crossings {['%.4f' % d for d in crossings]}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

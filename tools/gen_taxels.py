@@ -16,10 +16,13 @@ Positions in metres, in the skin part's link frame (core::kSkinPartFrames). Dete
 running it twice gives the same bytes.
 
 Usage: /usr/bin/python3 tools/gen_taxels.py [--out models/pps/taxels.csv]
+       /usr/bin/python3 tools/gen_taxels.py --check models/pps/taxels.csv
+         (exits 1 unless the file is exactly what this tool writes)
 """
 import argparse
 import math
 import os
+import sys
 
 # Forearm cover (must match the lead's URDF generator; see the module README).
 COVER_X0, COVER_Z0 = 0.0, 0.005
@@ -67,6 +70,7 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(root, "models", "pps", "taxels.csv"))
+    ap.add_argument("--check", metavar="FILE", help="verify FILE instead of writing")
     args = ap.parse_args()
     parts = [("l_forearm", forearm(False)), ("l_hand", palm(-1.0)),
              ("r_forearm", forearm(True)), ("r_hand", palm(1.0))]
@@ -80,9 +84,18 @@ def main():
     for name, rows in parts:
         for i, r in enumerate(rows):
             lines.append(",".join([name, str(i)] + [fmt(v) for v in r]))
+    text = "\n".join(lines) + "\n"
+    if args.check:
+        with open(args.check, encoding="ascii") as f:
+            if f.read() != text:
+                print(f"{args.check}: differs from the output of tools/gen_taxels.py; rerun it")
+                return 1
+        print(f"{args.check}: up to date")
+        return 0
     with open(args.out, "w", encoding="ascii") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(text)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

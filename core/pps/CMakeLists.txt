@@ -13,3 +13,11 @@ ppsbed_add_module(pps
   TESTS ${PPS_TESTS}
   TEST_DEPS ${PPS_TEST_DEPS}
   BENCHMARKS pps_bench.cpp)
+# The committed model files are exactly what their generators produce.
+add_test(NAME pps_taxels_up_to_date
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/gen_taxels.py
+                 --check ${PROJECT_SOURCE_DIR}/models/pps/taxels.csv)
+add_test(NAME pps_hri2018_profile_up_to_date
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/fit_pps_profile.py
+                 --check ${PROJECT_SOURCE_DIR}/models/pps/profiles/hri2018.yaml)
+set_tests_properties(pps_taxels_up_to_date pps_hri2018_profile_up_to_date PROPERTIES LABELS unit)
