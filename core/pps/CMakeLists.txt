@@ -1,5 +1,5 @@
 set(PPS_TESTS profile_test.cpp receptive_field_test.cpp layout_test.cpp pps_test.cpp
-    pps_badinput_test.cpp)
+    pps_badinput_test.cpp config_test.cpp)
 set(PPS_TEST_DEPS)
 # The tests on the robot model (taxels on the visual surface, frames move with the arm)
 # need the kinematics (URDF, forward kinematics).
@@ -8,8 +8,8 @@ if(TARGET ppsbed_kinematics)
   list(APPEND PPS_TEST_DEPS ppsbed::kinematics)
 endif()
 ppsbed_add_module(pps
-  SOURCES profile.cpp layout.cpp pps.cpp
-  DEPS ppsbed::msg ppsbed::config ppsbed::eigen
+  SOURCES profile.cpp layout.cpp pps.cpp config.cpp
+  DEPS ppsbed::msg ppsbed::config ppsbed::eigen ppsbed::yaml
   TESTS ${PPS_TESTS}
   TEST_DEPS ${PPS_TEST_DEPS}
   BENCHMARKS pps_bench.cpp)
