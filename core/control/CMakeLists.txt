@@ -1,5 +1,6 @@
 ppsbed_add_module(control
-  SOURCES qp.cpp active_set_qp.cpp ipopt_qp.cpp
-  DEPS ppsbed::eigen ppsbed::ipopt
-  TESTS active_set_qp_test.cpp
+  SOURCES qp.cpp active_set_qp.cpp ipopt_qp.cpp min_jerk.cpp reference.cpp avoidance.cpp
+          controller.cpp
+  DEPS ppsbed::eigen ppsbed::ipopt ppsbed::kinematics ppsbed::msg ppsbed::config
+  TESTS active_set_qp_test.cpp solver_comparison_test.cpp
   )

@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <cmath>
+#include <cstdlib>
 
 namespace ppsbed::core::control {
 namespace {
@@ -22,12 +23,17 @@ double toIpopt(double b) {
 // The QP as an Ipopt TNLP. Holds references to the problem and the output.
 class QpTnlp final : public Ipopt::TNLP {
  public:
-  QpTnlp(const QpProblem& p, const VecN& x0, QpSolution& sol) : p_(p), x0_(x0), sol_(sol) {}
+  QpTnlp(const QpProblem& p, const VecN& x0, QpSolution& sol) : p_(&p), x0_(&x0), sol_(&sol) {}
+  void set(const QpProblem& p, const VecN& x0, QpSolution& sol) {
+    p_ = &p;
+    x0_ = &x0;
+    sol_ = &sol;
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
-    n = p_.numVars();
-    m = p_.numRows();
+    n = p_->numVars();
+    m = p_->numRows();
     nnz_jac_g = n * m;
     nnz_h_lag = n * (n + 1) / 2;
     index_style = C_STYLE;
@@ -36,12 +42,12 @@ class QpTnlp final : public Ipopt::TNLP {
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
                        Number* g_u) override {
     for (Index i = 0; i < n; ++i) {
-      x_l[i] = toIpopt(p_.lb[i]);
-      x_u[i] = toIpopt(p_.ub[i]);
+      x_l[i] = toIpopt(p_->lb[i]);
+      x_u[i] = toIpopt(p_->ub[i]);
     }
     for (Index r = 0; r < m; ++r) {
-      g_l[r] = toIpopt(p_.lb_a[r]);
-      g_u[r] = toIpopt(p_.ub_a[r]);
+      g_l[r] = toIpopt(p_->lb_a[r]);
+      g_u[r] = toIpopt(p_->ub_a[r]);
     }
     return true;
   }
@@ -50,21 +56,21 @@ class QpTnlp final : public Ipopt::TNLP {
     if (init_z || init_lambda) return false;
     if (init_x)
       for (Index i = 0; i < n; ++i) {
-        const double v = (x0_.size() == n && std::isfinite(x0_[i])) ? x0_[i] : 0.0;
-        x[i] = std::min(std::max(v, p_.lb[i]), p_.ub[i]);
+        const double v = (x0_->size() == n && std::isfinite((*x0_)[i])) ? (*x0_)[i] : 0.0;
+        x[i] = std::min(std::max(v, p_->lb[i]), p_->ub[i]);
       }
     return true;
   }
   bool eval_f(Index n, const Number* x, bool, Number& obj) override {
-    obj = p_.cost(Eigen::Map<const Eigen::VectorXd>(x, n));
+    obj = p_->cost(Eigen::Map<const Eigen::VectorXd>(x, n));
     return true;
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
-    Eigen::Map<Eigen::VectorXd>(grad, n) = p_.H * Eigen::Map<const Eigen::VectorXd>(x, n) + p_.g;
+    Eigen::Map<Eigen::VectorXd>(grad, n) = p_->H * Eigen::Map<const Eigen::VectorXd>(x, n) + p_->g;
     return true;
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
-    if (m > 0) Eigen::Map<Eigen::VectorXd>(g, m) = p_.A * Eigen::Map<const Eigen::VectorXd>(x, n);
+    if (m > 0) Eigen::Map<Eigen::VectorXd>(g, m) = p_->A * Eigen::Map<const Eigen::VectorXd>(x, n);
     return true;
   }
   bool eval_jac_g(Index n, const Number*, bool, Index m, Index, Index* i_row, Index* j_col,
@@ -76,7 +82,7 @@ class QpTnlp final : public Ipopt::TNLP {
           i_row[k] = r;
           j_col[k] = c;
         } else {
-          values[k] = p_.A(r, c);
+          values[k] = p_->A(r, c);
         }
       }
     return true;
@@ -90,7 +96,7 @@ class QpTnlp final : public Ipopt::TNLP {
           i_row[k] = r;
           j_col[k] = c;
         } else {
-          values[k] = obj_factor * p_.H(r, c);
+          values[k] = obj_factor * p_->H(r, c);
         }
       }
     return true;
@@ -98,46 +104,48 @@ class QpTnlp final : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
                          const Number* z_U, Index m, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    sol_.x = Eigen::Map<const Eigen::VectorXd>(x, n);
-    sol_.cost = p_.cost(sol_.x);
+    sol_->x = Eigen::Map<const Eigen::VectorXd>(x, n);
+    sol_->cost = p_->cost(sol_->x);
     for (Index i = 0; i < n; ++i) {
-      const double dl = sol_.x[i] - p_.lb[i];
-      const double du = p_.ub[i] - sol_.x[i];
+      const double dl = sol_->x[i] - p_->lb[i];
+      const double du = p_->ub[i] - sol_->x[i];
       Side s = Side::kInactive;
       if (z_L[i] > dl && z_L[i] >= z_U[i])
         s = Side::kLower;
       else if (z_U[i] > du)
         s = Side::kUpper;
-      if (p_.lb[i] == p_.ub[i]) s = (z_L[i] >= z_U[i]) ? Side::kLower : Side::kUpper;
-      sol_.active_box[i] = s;
-      sol_.y_box[i] = z_U[i] - z_L[i];
+      if (p_->lb[i] == p_->ub[i]) s = (z_L[i] >= z_U[i]) ? Side::kLower : Side::kUpper;
+      sol_->active_box[i] = s;
+      sol_->y_box[i] = z_U[i] - z_L[i];
     }
     for (Index r = 0; r < m; ++r) {
-      const double ax = p_.A.row(r).dot(sol_.x);
-      const double scale = p_.A.row(r).norm();
-      const double dl = (ax - p_.lb_a[r]) / scale;
-      const double du = (p_.ub_a[r] - ax) / scale;
+      const double ax = p_->A.row(r).dot(sol_->x);
+      const double scale = p_->A.row(r).norm();
+      const double dl = (ax - p_->lb_a[r]) / scale;
+      const double du = (p_->ub_a[r] - ax) / scale;
       const double y = lambda[r] * scale;  // multiplier per unit-normal row
       Side s = Side::kInactive;
       if (-y > dl)
         s = Side::kLower;
       else if (y > du)
         s = Side::kUpper;
-      sol_.active_rows[r] = s;
-      sol_.y_rows[r] = lambda[r];
+      sol_->active_rows[r] = s;
+      sol_->y_rows[r] = lambda[r];
     }
   }
 
  private:
-  const QpProblem& p_;
-  const VecN& x0_;
-  QpSolution& sol_;
+  const QpProblem* p_;
+  const VecN* x0_;
+  QpSolution* sol_;
 };
 
 }  // namespace
 
 struct IpoptQpSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<QpTnlp> tnlp;  // reused (ReOptimizeTNLP) while the sizes stay the same
+  int n = -1, m = -1;
 };
 
 static Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(const IpoptOptions& o) {
@@ -157,6 +165,19 @@ static Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication(const IpoptOptio
     opt.SetStringValue("hessian_constant", "yes");
     opt.SetStringValue("jac_c_constant", "yes");
     opt.SetStringValue("jac_d_constant", "yes");
+  }
+  if (o.mehrotra) opt.SetStringValue("mehrotra_algorithm", "yes");
+  for (const auto& [name, value] : o.extra) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (end != value.c_str() && *end == '\0') {
+      if (value.find_first_of(".eE") == std::string::npos)
+        opt.SetIntegerValue(name, static_cast<Ipopt::Index>(v));
+      else
+        opt.SetNumericValue(name, v);
+    } else {
+      opt.SetStringValue(name, value);
+    }
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) return nullptr;
   return app;
@@ -178,11 +199,34 @@ QpStatus IpoptQpSolver::solve(const QpProblem& p, const VecN& x0, QpSolution& so
   sol.y_rows.setZero((p.numRows() >= 0 && p.numRows() <= kMaxRows) ? p.numRows() : 0);
   if (check != QpStatus::kOptimal) return sol.status = check;
 
-  if (options_.new_application_per_solve || Ipopt::IsNull(impl_->app))
-    impl_->app = makeApplication(options_);
-  if (Ipopt::IsNull(impl_->app)) return sol.status = QpStatus::kNumerical;
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new QpTnlp(p, x0, sol);
-  const Ipopt::ApplicationReturnStatus st = impl_->app->OptimizeTNLP(nlp);
+  Ipopt::ApplicationReturnStatus st;
+  try {
+    if (options_.new_application_per_solve) {
+      // As the released code: a new application and problem every control period.
+      impl_->app = makeApplication(options_);
+      if (Ipopt::IsNull(impl_->app)) return sol.status = QpStatus::kNumerical;
+      Ipopt::SmartPtr<Ipopt::TNLP> nlp = new QpTnlp(p, x0, sol);
+      st = impl_->app->OptimizeTNLP(nlp);
+    } else {
+      if (Ipopt::IsNull(impl_->app)) impl_->app = makeApplication(options_);
+      if (Ipopt::IsNull(impl_->app)) return sol.status = QpStatus::kNumerical;
+      const bool same = Ipopt::IsValid(impl_->tnlp) && impl_->n == n && impl_->m == p.numRows();
+      if (same) {
+        impl_->tnlp->set(p, x0, sol);
+      } else {
+        impl_->tnlp = new QpTnlp(p, x0, sol);
+        impl_->n = n;
+        impl_->m = p.numRows();
+      }
+      Ipopt::SmartPtr<Ipopt::TNLP> nlp = Ipopt::GetRawPtr(impl_->tnlp);
+      st = same ? impl_->app->ReOptimizeTNLP(nlp) : impl_->app->OptimizeTNLP(nlp);
+    }
+  } catch (...) {  // Ipopt reports some failures (bad options, warm starts) by exceptions
+    impl_->app = nullptr;
+    impl_->tnlp = nullptr;
+    sol.x.setZero(n);
+    return sol.status = QpStatus::kNumerical;
+  }
   if (Ipopt::IsValid(impl_->app->Statistics()))
     sol.iterations = impl_->app->Statistics()->IterationCount();
   switch (st) {

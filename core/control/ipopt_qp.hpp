@@ -13,6 +13,8 @@
 // its primal distance to the bound (strict complementarity separates the two).
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/control/qp.hpp"
 
@@ -28,6 +30,9 @@ struct IpoptOptions {
   std::string hessian_approximation = "limited-memory";  // or "exact"
   int max_iter = 3000;
   bool new_application_per_solve = true;
+  bool mehrotra = false;  // Mehrotra predictor-corrector (convex QPs: fewer iterations)
+  // Further options passed as they are ("name", "value"; numbers are parsed as numbers).
+  std::vector<std::pair<std::string, std::string>> extra;
 
   static IpoptOptions Released(double T_S = 0.020) {
     IpoptOptions o;
@@ -39,11 +44,12 @@ struct IpoptOptions {
     o.tol = 1e-10;
     o.constr_viol_tol = 1e-10;
     o.acceptable_iter = 15;
-    o.mu_strategy = "monotone";
     o.max_cpu_time = 10.0;
     o.nlp_scaling_method = "none";
     o.hessian_approximation = "exact";
     o.new_application_per_solve = false;
+    o.mehrotra = true;
+    o.max_iter = 100;
     return o;
   }
 };

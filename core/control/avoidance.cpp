@@ -1,0 +1,29 @@
+#include "core/control/avoidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ppsbed::core::control {
+
+void reshapeVelocityBounds(const Matrix3Xn& J_RC, const Eigen::Vector3d& n_RC, double a_pps,
+                           double V_C, double rho, const std::array<bool, kMaxVars>& affected,
+                           const VecN& nominal_lo, const VecN& nominal_hi, VecN& lo, VecN& hi,
+                           VecN& s) {
+  const int n = static_cast<int>(J_RC.cols());
+  s.setZero(n);
+  double v2 = 0.0;
+  for (int j = 0; j < n; ++j)
+    if (affected[j]) v2 += std::pow(J_RC.col(j).dot(n_RC), 2);
+  const double scale = V_C * a_pps / (v2 + rho * rho);
+  for (int j = 0; j < n; ++j) {
+    if (!affected[j]) continue;
+    const double sj = std::clamp(-J_RC.col(j).dot(n_RC) * scale, nominal_lo[j], nominal_hi[j]);
+    s[j] = sj;
+    if (sj > 0.0)
+      lo[j] = std::max(lo[j], sj);
+    else if (sj < 0.0)
+      hi[j] = std::min(hi[j], sj);
+  }
+}
+
+}  // namespace ppsbed::core::control

@@ -1,0 +1,37 @@
+#pragma once
+// A receding-horizon minimum-jerk filter, one channel per vector entry (up to kMaxVars).
+//
+// Every step of length dt the filter plans the minimum-jerk (quintic) move from its
+// current (position p, velocity v, acceleration a) to the input u at rest (v = a = 0)
+// over the trajectory time T, and advances along it by dt. With a constant u this is the
+// linear time-invariant system
+//     p⃛ = 60 (u − p) / T³ − 36 ṗ / T² − 9 p̈ / T
+// (poles in the left half plane), so a step of u gives a smooth, overshoot-free move that
+// starts exactly like the minimum-jerk move of duration T and settles to 1 % in ≈ 1.2 T.
+// Allocation-free after construction.
+#include "core/control/qp.hpp"
+
+namespace ppsbed::core::control {
+
+class MinJerkFilter {
+ public:
+  MinJerkFilter() = default;
+  // dt, T in s (T > 0, dt > 0).
+  MinJerkFilter(int size, double dt, double T);
+  // Sets the state to rest at p.
+  void reset(const VecN& p);
+  // Advances by dt towards u and returns the new position.
+  const VecN& step(const VecN& u);
+  const VecN& position() const { return p_; }
+  const VecN& velocity() const { return v_; }
+  const VecN& acceleration() const { return a_; }
+  double trajectoryTime() const { return T_; }
+
+ private:
+  double dt_ = 0.02, T_ = 1.0;
+  // New (p, v, a) = C · (p, v, a, u) per channel (the quintic evaluated at dt).
+  Eigen::Matrix<double, 3, 4> C_ = Eigen::Matrix<double, 3, 4>::Zero();
+  VecN p_, v_, a_;
+};
+
+}  // namespace ppsbed::core::control

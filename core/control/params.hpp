@@ -1,0 +1,86 @@
+#pragma once
+// Parameters of the reaching controller with whole-arm avoidance (spec/control.md).
+// Units: SI, angles in rad, velocities in rad/s; the `_deg` suffix marks the exceptions.
+// Every default is the paper's choice unless its comment says otherwise.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/control/ipopt_qp.hpp"
+
+namespace ppsbed::core::control {
+
+enum class Arm { kLeft, kRight };
+enum class SolverKind { kActiveSet, kIpopt };
+// What the minimum-jerk filter smooths: the Cartesian target x_d → x_t (the released
+// code's reference generator, default), the commanded joint velocities, or nothing.
+enum class FilterMode { kTarget, kVelocity, kNone };
+enum class ReferenceKind { kStatic, kCircle, kWaypoints };
+
+struct Waypoint {
+  double t = 0.0;                                  // s after the reference starts
+  Eigen::Vector3d p_RD = Eigen::Vector3d::Zero();  // position target, root frame (m)
+};
+
+struct ReferenceParams {
+  ReferenceKind kind = ReferenceKind::kStatic;
+  // Static target (and the point the circle is started from, see below), root frame, m.
+  Eigen::Vector3d p_RD = Eigen::Vector3d(-0.3, -0.15, 0.1);
+  // Circle: centre = the end-effector position when the reference starts; in the y–z plane
+  // y = c_y + r cos(2πf t), z = c_z + r sin(2πf t) (the released code's "circle" command).
+  double circle_radius = 0.08;     // m
+  double circle_frequency = 0.27;  // Hz
+  // Waypoints: waypoint i is the target from its t until the next one's t (sorted by t).
+  std::vector<Waypoint> waypoints;
+};
+
+struct ControllerParams {
+  Arm arm = Arm::kLeft;
+  double T_S = 0.020;  // control period (s)
+
+  // Joints: the 7 arm joints, or 10 with the torso (pitch, roll, yaw); torso roll lockable.
+  bool use_torso = false;
+  bool lock_torso_roll = true;
+  double max_joint_velocity = 25.0 * 3.14159265358979323846 / 180.0;  // ±25 deg/s (paper)
+  double torso_max_joint_velocity = 25.0 * 3.14159265358979323846 / 180.0;
+  // Joint position limits: the URDF's (DH tables); optionally intersected with the tighter
+  // real-robot limits of spec/icub.md; shrunk on both sides by `joint_limit_margin` (rad).
+  bool real_robot_limits = false;
+  double joint_limit_margin = 0.0;
+  bool shoulder_cable_constraints = true;
+
+  // Cost ‖W (x_t − x − T_S J q̇)‖² + λ T_S² ‖q̇‖², W = diag(w_p I₃, w_o I₃).
+  // w_p = 1 (position in m), w_o in m/rad: a 1 rad orientation error weighs as w_o metres.
+  // λ (m²/rad², "damping") makes H positive definite (n ≥ 7 > 6 task rows); it is small
+  // against the arm's squared task-space singular values (≈ 10⁻²), so it only removes the
+  // null-space ambiguity and damps near singularities.
+  double position_weight = 1.0;
+  double orientation_weight = 0.1;  // m/rad: position first, as in the released code
+  double damping = 1e-4;            // λ, m²/rad²
+  // Orientation target of the hand frame as axis·angle in the root frame (rad). Empty
+  // (`use_default_orientation`): "palms pointing inwards", the released code's
+  // o = (0, −0.707π, +0.707π) for the left hand (the same rotation serves the right hand).
+  bool use_default_orientation = true;
+  Eigen::Vector3d orientation_axis_angle = Eigen::Vector3d::Zero();
+  bool track_orientation = true;  // false: 3D position task only
+
+  // Avoidance: s = −(n_Cᵀ J_C)ᵀ V_C a_PPS / (‖J_Cᵀ n_C‖² + ρ²), see avoidance.hpp.
+  double avoidance_gain = 0.1;        // V_C, m/s per unit activation
+  double avoidance_damping = 0.02;    // ρ, m/rad
+  double activation_threshold = 0.2;  // a_PPS above which a control point acts
+
+  // Minimum-jerk filter and its trajectory time (1.0 s in the released code).
+  FilterMode filter = FilterMode::kTarget;
+  double trajectory_time = 1.0;  // s
+
+  // The configuration the QP is linearised at: the integrator's commanded q (default; then
+  // the commands provably respect the joint limits) or the measured q.
+  bool linearize_at_measured = false;
+
+  SolverKind solver = SolverKind::kActiveSet;
+  IpoptOptions ipopt = IpoptOptions::Released();
+
+  ReferenceParams reference;
+};
+
+}  // namespace ppsbed::core::control
