@@ -1,0 +1,80 @@
+#include "core/perception/stereo/perception_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ppsbed::core::stereo {
+
+ErrorStats computeStats(std::vector<double> v) {
+  ErrorStats s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  double sum = 0.0, sq = 0.0;
+  for (double x : v) {
+    sum += x;
+    sq += x * x;
+  }
+  s.mean = sum / s.n;
+  s.rms = std::sqrt(sq / s.n);
+  s.median = s.n % 2 ? v[s.n / 2] : 0.5 * (v[s.n / 2 - 1] + v[s.n / 2]);
+  // Nearest-rank percentile.
+  const int rank = static_cast<int>(std::ceil(0.95 * s.n));
+  s.p95 = v[std::clamp(rank - 1, 0, s.n - 1)];
+  s.max = v.back();
+  return s;
+}
+
+PerceptionErrorLog::PerceptionErrorLog(int expected_frames) {
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    e3d_[k].reserve(std::max(expected_frames, 0));
+    e2d_[k].reserve(std::max(expected_frames, 0));
+  }
+}
+
+PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const Skeleton3D& truth,
+                                             const Keypoints2D& estimate2d,
+                                             const Keypoints2D& truth2d) {
+  PerceptionErrorFrame f;
+  f.t = estimate.t;
+  ++frames_;
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    const Keypoint3D& tr = truth.points[k];
+    const Keypoint3D& es = estimate.points[k];
+    if (tr.valid && tr.p_R.allFinite()) {
+      ++true3d_[k];
+      if (es.valid && es.p_R.allFinite()) {
+        ++est3d_[k];
+        f.error3d_m[k] = (es.p_R - tr.p_R).norm();
+        e3d_[k].push_back(f.error3d_m[k]);
+      }
+    }
+    const Keypoint2D& t2 = truth2d.points[k];
+    const Keypoint2D& e2 = estimate2d.points[k];
+    if (t2.valid && t2.uv_px.allFinite()) {
+      ++true2d_[k];
+      if (e2.valid && e2.uv_px.allFinite()) {
+        ++est2d_[k];
+        f.error2d_px[k] = (e2.uv_px - t2.uv_px).norm();
+        e2d_[k].push_back(f.error2d_px[k]);
+      }
+    }
+  }
+  return f;
+}
+
+KeypointErrorSummary PerceptionErrorLog::summary(Keypoint key) const {
+  const int k = static_cast<int>(key);
+  KeypointErrorSummary s;
+  s.frames_true = true3d_[k];
+  s.frames_estimated = est3d_[k];
+  s.dropout_rate = true3d_[k] ? 1.0 - static_cast<double>(est3d_[k]) / true3d_[k] : 0.0;
+  s.frames_true2d = true2d_[k];
+  s.frames_estimated2d = est2d_[k];
+  s.dropout_rate2d = true2d_[k] ? 1.0 - static_cast<double>(est2d_[k]) / true2d_[k] : 0.0;
+  s.error3d_m = computeStats(e3d_[k]);
+  s.error2d_px = computeStats(e2d_[k]);
+  return s;
+}
+
+}  // namespace ppsbed::core::stereo

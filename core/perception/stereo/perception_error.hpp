@@ -1,0 +1,56 @@
+#pragma once
+// Perception error, measured against the simulator's true keypoints (passed in as data):
+// per keypoint, the 3D error (root frame R, m), the 2D error (left original image, px) and
+// the dropout rate. One PerceptionErrorFrame per frame for the time series, and running
+// statistics for summary.json. Values that do not exist this frame are −1, never NaN.
+#include <array>
+#include <vector>
+
+#include "core/msg/messages.hpp"
+
+namespace ppsbed::core::stereo {
+
+struct PerceptionErrorFrame {
+  double t = 0.0;
+  std::array<double, kNumKeypoints> error3d_m;   // |p_est − p_true|, −1 if either is missing
+  std::array<double, kNumKeypoints> error2d_px;  // |uv_est − uv_true|, −1 if either is missing
+  PerceptionErrorFrame() {
+    error3d_m.fill(-1.0);
+    error2d_px.fill(-1.0);
+  }
+};
+
+struct ErrorStats {
+  int n = 0;
+  double mean = 0.0, rms = 0.0, median = 0.0, p95 = 0.0, max = 0.0;  // 0 when n = 0
+};
+
+struct KeypointErrorSummary {
+  int frames_true = 0;        // frames where the true 3D keypoint exists
+  int frames_estimated = 0;   // ... and the estimate has a 3D position
+  double dropout_rate = 0.0;  // 1 − frames_estimated / frames_true (0 when frames_true = 0)
+  int frames_true2d = 0, frames_estimated2d = 0;
+  double dropout_rate2d = 0.0;
+  ErrorStats error3d_m, error2d_px;
+};
+
+class PerceptionErrorLog {
+ public:
+  // Reserves room for `expected_frames` samples per keypoint.
+  explicit PerceptionErrorLog(int expected_frames = 0);
+  // One frame: the estimates and the truth (a true keypoint with valid = false does not
+  // exist this frame, e.g. outside the image or occluded, and counts for nothing).
+  PerceptionErrorFrame add(const Skeleton3D& estimate, const Skeleton3D& truth,
+                           const Keypoints2D& estimate2d, const Keypoints2D& truth2d);
+  int frames() const { return frames_; }
+  KeypointErrorSummary summary(Keypoint k) const;
+
+ private:
+  int frames_ = 0;
+  std::array<int, kNumKeypoints> true3d_{}, est3d_{}, true2d_{}, est2d_{};
+  std::array<std::vector<double>, kNumKeypoints> e3d_, e2d_;
+};
+
+ErrorStats computeStats(std::vector<double> samples);
+
+}  // namespace ppsbed::core::stereo

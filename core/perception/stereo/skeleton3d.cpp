@@ -1,0 +1,166 @@
+#include "core/perception/stereo/skeleton3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/perception/stereo/disparity.hpp"
+
+namespace ppsbed::core::stereo {
+namespace {
+
+double median(std::array<double, kMaxMedianWindow>& v, int n) {
+  auto mid = v.begin() + n / 2;
+  std::nth_element(v.begin(), mid, v.begin() + n);
+  if (n % 2 == 1) return *mid;
+  const double upper = *mid;
+  const double lower = *std::max_element(v.begin(), mid);
+  return 0.5 * (lower + upper);
+}
+
+}  // namespace
+
+void checkSkeleton3DParams(const Skeleton3DParams& p) {
+  std::ostringstream msg;
+  if (p.window < 1 || p.window % 2 == 0)
+    msg << "window must be odd and ≥ 1, got " << p.window;
+  else if (p.step < 1)
+    msg << "step must be ≥ 1, got " << p.step;
+  else if (!(p.max_depth_m > 0.0))
+    msg << "max_depth_m must be > 0, got " << p.max_depth_m;
+  else if (p.min_valid_samples < 1)
+    msg << "min_valid_samples must be ≥ 1, got " << p.min_valid_samples;
+  else if (p.median_window < 1 || p.median_window > kMaxMedianWindow)
+    msg << "median_window must be in [1, " << kMaxMedianWindow << "], got " << p.median_window;
+  else if (!(p.hold_time_s >= 0.0))
+    msg << "hold_time_s must be ≥ 0, got " << p.hold_time_s;
+  else if (!(p.obstacle_radius_m >= 0.0))
+    msg << "obstacle_radius_m must be ≥ 0, got " << p.obstacle_radius_m;
+  else if (!std::isfinite(p.limbs.hand_beyond_wrist_m))
+    msg << "hand_beyond_wrist_m must be finite";
+  else
+    for (int k = 0; k < kNumKeypoints; ++k)
+      if (!(p.valence[k] >= -1.0 && p.valence[k] <= 1.0)) {
+        msg << "valence of " << kKeypointNames[k] << " must be in [-1, 1], got " << p.valence[k];
+        break;
+      }
+  if (!msg.str().empty()) throw StereoInputError("stereo: skeleton " + msg.str());
+}
+
+void measureSkeleton(const Rectifier& rectifier, const cv::Mat& disparity,
+                     const Keypoints2D& keypoints, const Skeleton3DParams& params, Skeleton3D& raw,
+                     MeasureInfo& info) {
+  raw.t = keypoints.t;
+  info = MeasureInfo{};
+  for (auto& p : raw.points) p = Keypoint3D{};
+  if (!rectifier.valid() || disparity.empty()) return;
+  if (disparity.type() != CV_32FC1)
+    throw StereoInputError("stereo: disparity must be CV_32FC1 (px)");
+  const int half = params.window / 2;
+  const double max_z = params.max_depth_m;
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    const Keypoint2D& kp = keypoints.points[k];
+    if (!kp.valid || !(kp.confidence >= params.min_confidence) || !kp.uv_px.allFinite()) continue;
+    ++info.inputs;
+    const Eigen::Vector2d uv = rectifier.rectifyLeftPixel(kp.uv_px);
+    if (!uv.allFinite()) continue;
+    const long uc = std::lround(uv.x()), vc = std::lround(uv.y());
+    if (uc < 0 || vc < 0 || uc >= disparity.cols || vc >= disparity.rows) continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int dy = -half; dy <= half; dy += params.step) {
+      const long y = vc + dy;
+      if (y < 0 || y >= disparity.rows) continue;
+      const float* row = disparity.ptr<float>(static_cast<int>(y));
+      for (int dx = -half; dx <= half; dx += params.step) {
+        const long x = uc + dx;
+        if (x < 0 || x >= disparity.cols) continue;
+        const float d = row[x];
+        if (!validDisparity(d)) continue;
+        const Eigen::Vector3d p =
+            rectifier.reprojectToRectified(static_cast<double>(x), static_cast<double>(y), d);
+        if (!p.allFinite() || !(p.z() > 0.0) || p.z() > max_z) continue;
+        sum += p;
+        ++n;
+      }
+    }
+    info.valid_samples[k] = n;
+    if (n < params.min_valid_samples) continue;
+    raw.points[k].p_R = rectifier.X_RClRect() * (sum / n);
+    raw.points[k].valid = true;
+    ++info.measured;
+  }
+}
+
+SkeletonFilter::SkeletonFilter(const Skeleton3DParams& params)
+    : window_(params.median_window), hold_(params.hold_time_s) {
+  checkSkeleton3DParams(params);
+}
+
+void SkeletonFilter::reset() {
+  started_ = false;
+  for (auto& tr : tracks_) {
+    tr.count = tr.next = 0;
+    tr.has_output = false;
+  }
+}
+
+void SkeletonFilter::update(const Skeleton3D& raw, Skeleton3D& filtered,
+                            std::array<KeypointStatus, kNumKeypoints>& status) {
+  const double t = raw.t;
+  if (started_ && t < last_t_) reset();
+  started_ = true;
+  last_t_ = t;
+  filtered.t = t;
+  std::array<double, kMaxMedianWindow> buf;
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    Track& tr = tracks_[k];
+    const Keypoint3D& m = raw.points[k];
+    if (m.valid && m.p_R.allFinite()) {
+      if (tr.has_output && t - tr.last_measured_t > hold_) tr.count = tr.next = 0;
+      tr.history[tr.next] = m.p_R;
+      tr.next = (tr.next + 1) % window_;
+      tr.count = std::min(tr.count + 1, window_);
+      for (int c = 0; c < 3; ++c) {
+        for (int i = 0; i < tr.count; ++i) buf[i] = tr.history[i][c];
+        tr.output[c] = median(buf, tr.count);
+      }
+      tr.has_output = true;
+      tr.last_measured_t = t;
+      status[k] = KeypointStatus::kMeasured;
+    } else if (tr.has_output && t - tr.last_measured_t <= hold_) {
+      status[k] = KeypointStatus::kHeld;
+    } else {
+      tr.has_output = false;
+      tr.count = tr.next = 0;
+      status[k] = KeypointStatus::kLost;
+    }
+    filtered.points[k].valid = status[k] != KeypointStatus::kLost;
+    filtered.points[k].p_R = filtered.points[k].valid ? tr.output : Eigen::Vector3d::Zero();
+  }
+}
+
+void SkeletonFilter::updateEmpty(double t, Skeleton3D& filtered,
+                                 std::array<KeypointStatus, kNumKeypoints>& status) {
+  Skeleton3D none;
+  none.t = t;
+  update(none, filtered, status);
+}
+
+void makeObstacles(const Skeleton3D& skeleton, const Skeleton3DParams& params,
+                   Obstacles& obstacles) {
+  obstacles.t = skeleton.t;
+  obstacles.items.clear();
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    const Keypoint3D& p = skeleton.points[k];
+    if (!params.obstacle_part[k] || !p.valid || !p.p_R.allFinite()) continue;
+    Obstacle o;
+    o.part = static_cast<Keypoint>(k);
+    o.p_R = p.p_R;
+    o.radius = params.obstacle_radius_m;
+    o.valence = params.valence[k];
+    obstacles.items.push_back(o);
+  }
+}
+
+}  // namespace ppsbed::core::stereo

@@ -1,0 +1,98 @@
+#pragma once
+// From 2D keypoints and a disparity map to a filtered 3D skeleton and PPS obstacles.
+//
+// 1. measureSkeleton(): each 2D keypoint (LEFT original image, px) is mapped into the
+//    rectified left image; the disparity is sampled in a window × window box around it with
+//    the given step (7 × 7, step 2: offsets −3, −1, 1, 3 → 16 samples); every sample with a
+//    disparity and a depth in (0, max_depth_m] is reprojected with Q, and the keypoint is the
+//    mean of those points, moved to the root frame R with X_RCl'. Fewer than
+//    min_valid_samples valid samples, a confidence below min_confidence, or a keypoint
+//    outside the rectified image → invalid this frame.
+// 2. applyLimbConstraints() (limb_constraints.hpp) on the per-frame measurement.
+// 3. SkeletonFilter: per keypoint and coordinate, the median of the last median_window
+//    measurements; a keypoint without a measurement keeps its last filtered position for
+//    hold_time_s and is then dropped (its history is cleared, it never goes to the origin).
+// 4. makeObstacles(): one Obstacle per valid keypoint of the chosen parts: position in R,
+//    radius, valence of that part.
+// Positions are in R (m); times in s (sim time).
+#include <array>
+
+#include "core/msg/messages.hpp"
+#include "core/perception/stereo/limb_constraints.hpp"
+#include "core/perception/stereo/rectify.hpp"
+
+namespace ppsbed::core::stereo {
+
+inline constexpr int kMaxMedianWindow = 31;
+
+struct Skeleton3DParams {
+  int window = 7;               // px, odd
+  int step = 2;                 // px
+  double max_depth_m = 5.0;     // valid depth is (0, max_depth_m] along +z of Cl'
+  double min_confidence = 0.5;  // 2D keypoints below are dropped
+  int min_valid_samples = 1;    // of the window's samples
+  LimbConstraintParams limbs;
+  int median_window = 9;  // frames, 1 … kMaxMedianWindow (1 = no filter)
+  double hold_time_s = 0.2;
+  double obstacle_radius_m = 0.035;
+  std::array<double, kNumKeypoints> valence{};      // θ ∈ [−1, 1] per keypoint, default 0
+  std::array<bool, kNumKeypoints> obstacle_part{};  // which keypoints become obstacles
+  Skeleton3DParams() { obstacle_part.fill(true); }
+};
+
+// Throws StereoInputError naming the field if a parameter is out of range.
+void checkSkeleton3DParams(const Skeleton3DParams& p);
+
+// Why a keypoint has (or lacks) a position this frame.
+enum class KeypointStatus : int {
+  kMeasured = 0,  // measured this frame (and filtered)
+  kHeld,          // not measured this frame; last position kept (≤ hold_time_s)
+  kLost,          // no position
+};
+
+struct MeasureInfo {
+  std::array<int, kNumKeypoints> valid_samples{};  // per keypoint, this frame
+  int measured = 0;                                // keypoints with a 3D measurement
+  int inputs = 0;                                  // 2D keypoints valid and confident
+};
+
+// Step 1. `disparity` is the matcher output on the pair rectified by `rectifier` (valid()).
+// Writes every entry of `raw` (t = keypoints.t).
+void measureSkeleton(const Rectifier& rectifier, const cv::Mat& disparity,
+                     const Keypoints2D& keypoints, const Skeleton3DParams& params, Skeleton3D& raw,
+                     MeasureInfo& info);
+
+// Step 3: the temporal median filter with hold. State only; no allocation after construction.
+class SkeletonFilter {
+ public:
+  explicit SkeletonFilter(const Skeleton3DParams& params);
+  // Feeds one frame's (limb-constrained) measurement at time raw.t and writes the filtered
+  // skeleton. A time earlier than the last one resets the filter.
+  void update(const Skeleton3D& raw, Skeleton3D& filtered,
+              std::array<KeypointStatus, kNumKeypoints>& status);
+  // Feeds a frame that has no measurement at all (no keypoints, no rectification).
+  void updateEmpty(double t, Skeleton3D& filtered,
+                   std::array<KeypointStatus, kNumKeypoints>& status);
+  void reset();
+
+ private:
+  struct Track {
+    std::array<Eigen::Vector3d, kMaxMedianWindow> history;
+    int count = 0, next = 0;
+    bool has_output = false;
+    double last_measured_t = 0.0;
+    Eigen::Vector3d output = Eigen::Vector3d::Zero();
+  };
+  int window_;
+  double hold_;
+  bool started_ = false;
+  double last_t_ = 0.0;
+  std::array<Track, kNumKeypoints> tracks_;
+};
+
+// Step 4. Clears and fills `obstacles` (capacity reserved by the caller keeps it allocation
+// free), t = skeleton.t.
+void makeObstacles(const Skeleton3D& skeleton, const Skeleton3DParams& params,
+                   Obstacles& obstacles);
+
+}  // namespace ppsbed::core::stereo

@@ -1,0 +1,183 @@
+#include "core/perception/stereo/stereo_config.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace ppsbed::core::stereo {
+namespace cfg = config;
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+std::vector<std::string> keypointNameList() {
+  std::vector<std::string> out;
+  for (auto n : kKeypointNames) out.emplace_back(n);
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& what) {
+  throw cfg::ConfigError(file + ": key '" + path + "': " + what);
+}
+
+Keypoint keypointOrFail(const std::string& name, const std::string& file, const std::string& path) {
+  if (auto k = keypointFromName(name)) return *k;
+  std::string what = "'" + name + "' is not a keypoint name";
+  if (auto m = cfg::closestMatch(name, keypointNameList())) what += " (did you mean '" + *m + "'?)";
+  fail(file, path, what);
+}
+
+}  // namespace
+
+cfg::NodePtr stereoSchema() {
+  const SgbmParams s;
+  const RectifyParams r;
+  const Skeleton3DParams k;
+  return cfg::Map(
+      {{"rectify",
+        cfg::Map({{"alpha", cfg::Double(r.alpha,
+                                        "cv::stereoRectify free scaling: -1 keeps the focal "
+                                        "length, 0 valid pixels only, 1 all pixels",
+                                        -1.0, 1.0)},
+                  {"recompute_tol_rad",
+                   cfg::Double(r.recompute_tol_rad,
+                               "relative eye rotation change that triggers new maps (rad)", 0.0)},
+                  {"recompute_tol_m",
+                   cfg::Double(r.recompute_tol_m,
+                               "relative eye translation change that triggers new maps (m)", 0.0)},
+                  {"max_relative_rotation_deg",
+                   cfg::Double(60.0,
+                               "eyes rotated more than this relative to each other: "
+                               "degenerate, no 3D (deg)",
+                               0.0, 180.0)},
+                  {"max_baseline_angle_deg",
+                   cfg::Double(45.0,
+                               "baseline further than this from the left camera's x "
+                               "axis: degenerate, no 3D (deg)",
+                               0.0, 90.0)}},
+                 "stereo rectification from the eye poses")},
+       {"sgbm",
+        cfg::Map(
+            {{"num_disparities",
+              cfg::Int(s.num_disparities, "disparity search range (px), multiple of 16", 16, 1024)},
+             {"min_disparity", cfg::Int(s.min_disparity, "smallest disparity (px)", 0, 1024)},
+             {"block_size", cfg::Int(s.block_size, "matching block size (px), odd", 1, 21)},
+             {"p1_per_pixel",
+              cfg::Int(s.p1_per_pixel, "P1 = p1_per_pixel * block_size^2 (small jumps)", 0)},
+             {"p2_per_pixel",
+              cfg::Int(s.p2_per_pixel, "P2 = p2_per_pixel * block_size^2 (large jumps), > P1", 1)},
+             {"disp12_max_diff",
+              cfg::Int(s.disp12_max_diff, "OpenCV's internal left-right check (px), -1 off", -1)},
+             {"pre_filter_cap", cfg::Int(s.pre_filter_cap, "prefilter clip", 1, 63)},
+             {"uniqueness_ratio",
+              cfg::Int(s.uniqueness_ratio, "best-vs-second cost margin (%)", 0, 100)},
+             {"speckle_window_size",
+              cfg::Int(s.speckle_window_size, "speckles up to this area (px) are removed, 0 off",
+                       0)},
+             {"speckle_range",
+              cfg::Int(s.speckle_range, "disparity variation inside a region (px)", 0)},
+             {"mode", cfg::String(s.mode, "SGBM variant", {"sgbm", "hh", "sgbm_3way", "hh4"})},
+             {"lr_check_px",
+              cfg::Double(s.lr_check_px, "explicit left-right consistency threshold (px), 0 off",
+                          0.0)},
+             {"pad_left", cfg::Bool(s.pad_left,
+                                    "pad the pair on the left so the first columns get a "
+                                    "full search range")}},
+            "OpenCV StereoSGBM disparity")},
+       {"skeleton",
+        cfg::Map(
+            {{"window", cfg::Int(k.window, "sampling window around a keypoint (px), odd", 1, 31)},
+             {"step", cfg::Int(k.step, "sampling step inside the window (px)", 1, 31)},
+             {"max_depth_m", cfg::Double(k.max_depth_m, "farthest valid depth (m)", 0.01)},
+             {"min_confidence",
+              cfg::Double(k.min_confidence, "2D keypoints below are dropped", 0.0, 1.0)},
+             {"min_valid_samples",
+              cfg::Int(k.min_valid_samples, "valid window samples needed for a 3D point", 1)},
+             {"limb_constraints",
+              cfg::Bool(k.limbs.enabled, "apply the biomechanical limb-length constraints")},
+             {"hand_beyond_wrist_m",
+              cfg::Double(k.limbs.hand_beyond_wrist_m,
+                          "a corrected forearm puts the hand this far beyond the wrist (m)")},
+             {"median_window", cfg::Int(k.median_window, "temporal median window (frames), 1 = off",
+                                        1, kMaxMedianWindow)},
+             {"hold_time_s",
+              cfg::Double(k.hold_time_s, "a lost keypoint is kept this long (s)", 0.0)},
+             {"obstacle_radius_m",
+              cfg::Double(k.obstacle_radius_m, "radius of each obstacle (m)", 0.0)},
+             {"valence", cfg::OpenMap(cfg::Double(0.0, "valence theta", -1.0, 1.0),
+                                      "valence per keypoint name (others 0), e.g. "
+                                      "{head: 1.0, l_hand: -0.5, r_hand: -0.5}")},
+             {"obstacle_parts", cfg::List(cfg::RequiredString("keypoint name", keypointNameList()),
+                                          "keypoints that become obstacles (empty: all)")}},
+            "3D skeleton from the 2D keypoints and the disparity")}},
+      "stereo perception: rectification, disparity, 3D skeleton");
+}
+
+StereoParams stereoParamsFromNode(const YAML::Node& n, const std::string& file,
+                                  const std::string& key) {
+  StereoParams p;
+  const std::string kr = key + ".rectify", ks = key + ".sgbm", kk = key + ".skeleton";
+  const YAML::Node r = n["rectify"], s = n["sgbm"], k = n["skeleton"];
+  p.rectify.alpha = r["alpha"].as<double>();
+  p.rectify.recompute_tol_rad = r["recompute_tol_rad"].as<double>();
+  p.rectify.recompute_tol_m = r["recompute_tol_m"].as<double>();
+  p.rectify.max_relative_rotation_rad = r["max_relative_rotation_deg"].as<double>() * kDegToRad;
+  p.rectify.max_baseline_angle_rad = r["max_baseline_angle_deg"].as<double>() * kDegToRad;
+
+  p.sgbm.num_disparities = s["num_disparities"].as<int>();
+  if (p.sgbm.num_disparities % 16 != 0)
+    fail(file, ks + ".num_disparities",
+         "expected a multiple of 16, got " + std::to_string(p.sgbm.num_disparities));
+  p.sgbm.min_disparity = s["min_disparity"].as<int>();
+  p.sgbm.block_size = s["block_size"].as<int>();
+  if (p.sgbm.block_size % 2 == 0)
+    fail(file, ks + ".block_size",
+         "expected an odd number, got " + std::to_string(p.sgbm.block_size));
+  p.sgbm.p1_per_pixel = s["p1_per_pixel"].as<int>();
+  p.sgbm.p2_per_pixel = s["p2_per_pixel"].as<int>();
+  if (p.sgbm.p2_per_pixel <= p.sgbm.p1_per_pixel)
+    fail(file, ks + ".p2_per_pixel",
+         "expected more than p1_per_pixel (" + std::to_string(p.sgbm.p1_per_pixel) + "), got " +
+             std::to_string(p.sgbm.p2_per_pixel));
+  p.sgbm.disp12_max_diff = s["disp12_max_diff"].as<int>();
+  p.sgbm.pre_filter_cap = s["pre_filter_cap"].as<int>();
+  p.sgbm.uniqueness_ratio = s["uniqueness_ratio"].as<int>();
+  p.sgbm.speckle_window_size = s["speckle_window_size"].as<int>();
+  p.sgbm.speckle_range = s["speckle_range"].as<int>();
+  p.sgbm.mode = s["mode"].as<std::string>();
+  p.sgbm.lr_check_px = s["lr_check_px"].as<double>();
+  p.sgbm.pad_left = s["pad_left"].as<bool>();
+
+  Skeleton3DParams& q = p.skeleton;
+  q.window = k["window"].as<int>();
+  if (q.window % 2 == 0)
+    fail(file, kk + ".window", "expected an odd number, got " + std::to_string(q.window));
+  q.step = k["step"].as<int>();
+  q.max_depth_m = k["max_depth_m"].as<double>();
+  q.min_confidence = k["min_confidence"].as<double>();
+  q.min_valid_samples = k["min_valid_samples"].as<int>();
+  q.limbs.enabled = k["limb_constraints"].as<bool>();
+  q.limbs.hand_beyond_wrist_m = k["hand_beyond_wrist_m"].as<double>();
+  q.median_window = k["median_window"].as<int>();
+  q.hold_time_s = k["hold_time_s"].as<double>();
+  q.obstacle_radius_m = k["obstacle_radius_m"].as<double>();
+  q.valence.fill(0.0);
+  for (const auto& kv : k["valence"]) {
+    const std::string name = kv.first.as<std::string>();
+    const Keypoint part = keypointOrFail(name, file, kk + ".valence." + name);
+    q.valence[static_cast<int>(part)] = kv.second.as<double>();
+  }
+  const YAML::Node parts = k["obstacle_parts"];
+  if (parts && parts.size() > 0) {
+    q.obstacle_part.fill(false);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const std::string name = parts[i].as<std::string>();
+      q.obstacle_part[static_cast<int>(
+          keypointOrFail(name, file, kk + ".obstacle_parts." + std::to_string(i)))] = true;
+    }
+  } else {
+    q.obstacle_part.fill(true);
+  }
+  return p;
+}
+
+}  // namespace ppsbed::core::stereo

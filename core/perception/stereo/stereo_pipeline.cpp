@@ -1,0 +1,83 @@
+#include "core/perception/stereo/stereo_pipeline.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace ppsbed::core::stereo {
+namespace {
+
+void toGray(const cv::Mat& in, cv::Mat& out, const char* what) {
+  if (in.type() == CV_8UC3)
+    cv::cvtColor(in, out, cv::COLOR_BGR2GRAY);
+  else if (in.type() == CV_8UC1)
+    out = in;
+  else
+    throw StereoInputError(std::string("stereo: ") + what +
+                           " image must be CV_8UC3 (BGR) or CV_8UC1, got type " +
+                           std::to_string(in.type()));
+}
+
+}  // namespace
+
+const char* frameStatusName(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::kOk:
+      return "ok";
+    case FrameStatus::kNoKeypoints:
+      return "no 2D keypoints";
+    case FrameStatus::kDegenerateEyes:
+      return "degenerate eye poses";
+    case FrameStatus::kNo3D:
+      return "no 3D this frame";
+  }
+  return "?";
+}
+
+StereoPipeline::StereoPipeline(const StereoParams& params,
+                               std::unique_ptr<DisparityMatcher> matcher)
+    : params_(params),
+      rectifier_(params.rectify),
+      matcher_(matcher ? std::move(matcher) : makeSgbmMatcher(params.sgbm)),
+      filter_(params.skeleton) {}
+
+FrameReport StereoPipeline::process(const StereoFrame& frame, const Keypoints2D& keypoints,
+                                    Skeleton3D& skeleton, Obstacles& obstacles) {
+  FrameReport report;
+  checkIntrinsics(frame.intrinsics);
+  checkImageMatches(frame.intrinsics, frame.left, "left");
+  checkImageMatches(frame.intrinsics, frame.right, "right");
+
+  int usable = 0;
+  for (const Keypoint2D& kp : keypoints.points)
+    usable += kp.valid && kp.confidence >= params_.skeleton.min_confidence && kp.uv_px.allFinite();
+
+  const int before = rectifier_.recomputeCount();
+  const RectifyStatus rs = rectifier_.update(frame.intrinsics, frame.X_RCl, frame.X_RCr);
+  report.rectification_recomputed = rectifier_.recomputeCount() != before;
+
+  for (auto& p : raw_.points) p = Keypoint3D{};
+  raw_.t = frame.t;
+  if (rs != RectifyStatus::kOk || usable == 0) {
+    report.status =
+        rs != RectifyStatus::kOk ? FrameStatus::kDegenerateEyes : FrameStatus::kNoKeypoints;
+    filter_.updateEmpty(frame.t, skeleton, report.keypoint_status);
+    makeObstacles(skeleton, params_.skeleton, obstacles);
+    return report;
+  }
+
+  toGray(frame.left, gray_l_, "left");
+  toGray(frame.right, gray_r_, "right");
+  rectifier_.remap(gray_l_, gray_r_, left_rect_, right_rect_);
+  matcher_->compute(left_rect_, right_rect_, disparity_);
+
+  Keypoints2D kp = keypoints;
+  kp.t = frame.t;
+  measureSkeleton(rectifier_, disparity_, kp, params_.skeleton, raw_, report.measure);
+  std::array<bool, kNumKeypoints> corrected;
+  report.limbs_corrected = applyLimbConstraints(raw_.points, params_.skeleton.limbs, corrected);
+  filter_.update(raw_, skeleton, report.keypoint_status);
+  makeObstacles(skeleton, params_.skeleton, obstacles);
+  report.status = report.measure.measured > 0 ? FrameStatus::kOk : FrameStatus::kNo3D;
+  return report;
+}
+
+}  // namespace ppsbed::core::stereo

@@ -1,0 +1,67 @@
+#pragma once
+// The stereo stage of one camera frame: rectify (from the frame's eye poses) → disparity →
+// skeleton3D → obstacles. Entry point for the runner.
+//
+//   StereoPipeline pipe(params);                       // SGBM unless a matcher is given
+//   FrameReport r = pipe.process(frame, keypoints2d, skeleton, obstacles);
+//
+// Bad input (images that do not match the intrinsics, invalid intrinsics) throws
+// StereoInputError. Run-time trouble is a status, never NaN: with no usable 2D keypoint
+// (kNoKeypoints) or degenerate eye poses (kDegenerateEyes) no disparity is computed and the
+// skeleton filter only holds its last positions (for hold_time_s); kNo3D means keypoints came
+// but none got a 3D position. Obstacles always come from the filtered skeleton.
+#include <memory>
+
+#include "core/msg/messages.hpp"
+#include "core/perception/stereo/disparity.hpp"
+#include "core/perception/stereo/rectify.hpp"
+#include "core/perception/stereo/skeleton3d.hpp"
+
+namespace ppsbed::core::stereo {
+
+struct StereoParams {
+  RectifyParams rectify;
+  SgbmParams sgbm;
+  Skeleton3DParams skeleton;
+};
+
+enum class FrameStatus : int { kOk = 0, kNoKeypoints, kDegenerateEyes, kNo3D };
+const char* frameStatusName(FrameStatus s);
+
+struct FrameReport {
+  FrameStatus status = FrameStatus::kOk;
+  bool rectification_recomputed = false;
+  MeasureInfo measure;  // this frame's raw measurement
+  int limbs_corrected = 0;
+  std::array<KeypointStatus, kNumKeypoints> keypoint_status{};
+};
+
+class StereoPipeline {
+ public:
+  explicit StereoPipeline(const StereoParams& params,
+                          std::unique_ptr<DisparityMatcher> matcher = nullptr);
+
+  // One frame. `skeleton` receives the filtered skeleton (t = frame.t), `obstacles` the
+  // obstacles made from it.
+  FrameReport process(const StereoFrame& frame, const Keypoints2D& keypoints, Skeleton3D& skeleton,
+                      Obstacles& obstacles);
+
+  // Intermediate results of the last processed frame (for logs, figures, EPE).
+  const Rectifier& rectifier() const { return rectifier_; }
+  const cv::Mat& leftRect() const { return left_rect_; }
+  const cv::Mat& rightRect() const { return right_rect_; }
+  const cv::Mat& disparity() const { return disparity_; }  // CV_32FC1, px
+  const Skeleton3D& rawSkeleton() const { return raw_; }   // after limbs, before the filter
+  const StereoParams& params() const { return params_; }
+  void reset() { filter_.reset(); }
+
+ private:
+  StereoParams params_;
+  Rectifier rectifier_;
+  std::unique_ptr<DisparityMatcher> matcher_;
+  SkeletonFilter filter_;
+  cv::Mat gray_l_, gray_r_, left_rect_, right_rect_, disparity_;
+  Skeleton3D raw_;
+};
+
+}  // namespace ppsbed::core::stereo

@@ -1,0 +1,243 @@
+// skeleton3D on synthetic (analytic) disparity: window means, validity, temporal median,
+// hold and obstacles.
+#include "core/perception/stereo/skeleton3d.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/perception/stereo/disparity.hpp"
+#include "scene_fixtures.hpp"
+
+namespace st = ppsbed::core::stereo;
+namespace t = ppsbed::test;
+using ppsbed::core::CameraIntrinsics;
+using ppsbed::core::Keypoint;
+using ppsbed::core::Keypoints2D;
+using ppsbed::core::Skeleton3D;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+// The exact disparity of every rectified left pixel, by ray casting the scene from Cl'.
+cv::Mat analyticDisparity(const st::Rectifier& rect, const t::Scene& scene) {
+  const auto& k = rect.intrinsics();
+  cv::Mat d(k.height, k.width, CV_32FC1);
+  const Eigen::Isometry3d& X = rect.X_RClRect();
+  const double f = rect.focalRect();
+  const Eigen::Vector2d c = rect.principalRect();
+  for (int y = 0; y < k.height; ++y)
+    for (int x = 0; x < k.width; ++x) {
+      const Eigen::Vector3d ray_C((x - c.x()) / f, (y - c.y()) / f, 1.0);
+      const Eigen::Vector3d dir = (X.linear() * ray_C).normalized();
+      const t::RayHit h = t::castRay(scene, X.translation(), dir);
+      if (h.id < 0) {
+        d.at<float>(y, x) = st::kInvalidDisparity;
+        continue;
+      }
+      const double z = h.distance * dir.dot(X.linear().col(2));
+      d.at<float>(y, x) = static_cast<float>(f * rect.baseline() / z);
+    }
+  return d;
+}
+
+struct Rig {
+  CameraIntrinsics k;
+  Eigen::Isometry3d X_RCl, X_RCr;
+  st::Rectifier rect;
+  explicit Rig(double version = 5 * kDeg, double vergence = 10 * kDeg) {
+    t::icubEyePoses(version, vergence, 0.0, X_RCl, X_RCr);
+    EXPECT_EQ(rect.update(k, X_RCl, X_RCr), st::RectifyStatus::kOk);
+  }
+  // The scene point seen through an original left pixel.
+  Eigen::Vector3d surfaceAt(const t::Scene& s, const Eigen::Vector2d& uv) const {
+    const Eigen::Vector3d d = t::pixelRay(k, X_RCl, uv.x(), uv.y());
+    return X_RCl.translation() + t::castRay(s, X_RCl.translation(), d).distance * d;
+  }
+};
+
+Keypoints2D oneKeypoint(Keypoint which, const Eigen::Vector2d& uv, double conf = 1.0) {
+  Keypoints2D kp;
+  kp.points[static_cast<int>(which)] = {uv, conf, true};
+  return kp;
+}
+}  // namespace
+
+TEST(MeasureSkeleton, PlaneAtKnownDepthWithinOnePercent) {
+  for (double z : {0.5, 1.0, 2.0, 3.5}) {
+    Rig s;
+    t::Scene scene;
+    scene.planes.push_back({t::inFront(z), Eigen::Vector3d(1.0, 0.2, -0.1).normalized()});
+    const cv::Mat disp = analyticDisparity(s.rect, scene);
+    for (const Eigen::Vector2d& uv :
+         {Eigen::Vector2d(160, 120), Eigen::Vector2d(230.3, 60.7), Eigen::Vector2d(120.6, 200.2)}) {
+      st::Skeleton3DParams p;
+      Skeleton3D raw;
+      st::MeasureInfo info;
+      st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv), p, raw, info);
+      ASSERT_TRUE(raw.points[0].valid) << z;
+      EXPECT_EQ(info.valid_samples[0], 16);
+      const Eigen::Vector3d truth = s.surfaceAt(scene, uv);
+      const double depth = (truth - s.X_RCl.translation()).norm();
+      EXPECT_LT((raw.points[0].p_R - truth).norm(), 0.01 * depth)
+          << "z " << z << " uv " << uv.transpose();
+    }
+  }
+}
+
+TEST(MeasureSkeleton, BoxFaceAndBackgroundEachGetTheirDepth) {
+  Rig s(0.0, 4 * kDeg);
+  t::Scene scene;
+  scene.planes.push_back(t::wallAt(2.0));
+  scene.boxes.push_back(t::boxAt(0.9, {0.1, 0.12, 0.12}));
+  const cv::Mat disp = analyticDisparity(s.rect, scene);
+  const Eigen::Vector3d face = t::inFront(0.9, 0.02, 0.36);
+  const Eigen::Vector3d wall = t::inFront(2.0, 0.5, 0.2);
+  Keypoints2D kp;
+  kp.points[0] = {t::project(s.k, s.X_RCl, face), 1.0, true};
+  kp.points[1] = {t::project(s.k, s.X_RCl, wall), 1.0, true};
+  Skeleton3D raw;
+  st::MeasureInfo info;
+  st::measureSkeleton(s.rect, disp, kp, {}, raw, info);
+  ASSERT_TRUE(raw.points[0].valid && raw.points[1].valid);
+  EXPECT_LT((raw.points[0].p_R - face).norm(), 0.01 * 0.9);
+  EXPECT_LT((raw.points[1].p_R - wall).norm(), 0.01 * 2.0);
+  EXPECT_EQ(info.measured, 2);
+}
+
+TEST(MeasureSkeleton, ValidityRules) {
+  Rig s;
+  t::Scene scene;
+  scene.planes.push_back(t::wallAt(1.0));
+  cv::Mat disp = analyticDisparity(s.rect, scene);
+  const Eigen::Vector2d uv(160, 120);
+  const Eigen::Vector2d r = s.rect.rectifyLeftPixel(uv);
+  const int uc = static_cast<int>(std::lround(r.x())), vc = static_cast<int>(std::lround(r.y()));
+  // Half the window without disparity: the mean of the remaining (valid) samples.
+  for (int y = vc - 3; y <= vc + 3; ++y)
+    for (int x = uc - 3; x < uc; ++x) disp.at<float>(y, x) = st::kInvalidDisparity;
+  Skeleton3D raw;
+  st::MeasureInfo info;
+  st::Skeleton3DParams p;
+  st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv), p, raw, info);
+  EXPECT_EQ(info.valid_samples[0], 8);
+  ASSERT_TRUE(raw.points[0].valid);
+  EXPECT_LT((raw.points[0].p_R - s.surfaceAt(scene, uv)).norm(), 0.01);
+  // Too few valid samples for the configured minimum.
+  p.min_valid_samples = 9;
+  st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv), p, raw, info);
+  EXPECT_FALSE(raw.points[0].valid);
+  // Low confidence: dropped before any lookup.
+  st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv, 0.2), {}, raw, info);
+  EXPECT_FALSE(raw.points[0].valid);
+  EXPECT_EQ(info.inputs, 0);
+  // Depth beyond 5 m: invalid.
+  t::Scene far;
+  far.planes.push_back(t::wallAt(6.0));
+  const cv::Mat disp_far = analyticDisparity(s.rect, far);
+  st::measureSkeleton(s.rect, disp_far, oneKeypoint(Keypoint::kHead, uv), {}, raw, info);
+  EXPECT_FALSE(raw.points[0].valid);
+  EXPECT_EQ(info.valid_samples[0], 0);
+  // Outside the image: invalid, no crash.
+  st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, {-500, 120}), {}, raw, info);
+  EXPECT_FALSE(raw.points[0].valid);
+  EXPECT_TRUE(raw.points[0].p_R.allFinite());
+}
+
+namespace {
+Skeleton3D measured(double t, const Eigen::Vector3d& p, int k = 0) {
+  Skeleton3D s;
+  s.t = t;
+  s.points[k] = {p, true};
+  return s;
+}
+}  // namespace
+
+TEST(SkeletonFilter, MedianRemovesASingleFrameSpike) {
+  st::Skeleton3DParams p;  // median window 9
+  st::SkeletonFilter f(p);
+  Skeleton3D out;
+  std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+  const Eigen::Vector3d base(-1.0, 0.1, 0.3);
+  for (int i = 0; i < 30; ++i) {
+    const bool spike = i == 15;
+    f.update(measured(i / 30.0, spike ? Eigen::Vector3d(0, 0, 0)
+                                      : base + Eigen::Vector3d(0, 0, 1e-4 * (i % 3))),
+             out, status);
+    EXPECT_EQ(status[0], st::KeypointStatus::kMeasured);
+    if (i >= 1) {
+      EXPECT_LT((out.points[0].p_R - base).norm(), 2.5e-4) << i;
+    }
+  }
+}
+
+TEST(SkeletonFilter, MedianOfAStepFollowsAfterHalfTheWindow) {
+  st::Skeleton3DParams p;
+  p.median_window = 5;
+  st::SkeletonFilter f(p);
+  Skeleton3D out;
+  std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+  for (int i = 0; i < 5; ++i) f.update(measured(i * 0.03, Eigen::Vector3d(0, 0, 0)), out, status);
+  f.update(measured(0.15, Eigen::Vector3d(1, 1, 1)), out, status);
+  f.update(measured(0.18, Eigen::Vector3d(1, 1, 1)), out, status);
+  EXPECT_EQ(out.points[0].p_R, Eigen::Vector3d::Zero());  // 2 of 5 new
+  f.update(measured(0.21, Eigen::Vector3d(1, 1, 1)), out, status);
+  EXPECT_EQ(out.points[0].p_R, Eigen::Vector3d::Ones());  // 3 of 5 new
+}
+
+TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
+  st::Skeleton3DParams p;
+  st::SkeletonFilter f(p);
+  Skeleton3D out;
+  std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+  const Eigen::Vector3d pos(-0.9, -0.2, 0.4);
+  for (int i = 0; i < 10; ++i) f.update(measured(i * 0.03, pos), out, status);
+  const double t_last = 9 * 0.03;
+  double t = t_last;
+  for (int i = 1; i <= 10; ++i) {
+    t = t_last + i * 0.03;
+    Skeleton3D none;
+    none.t = t;
+    f.update(none, out, status);
+    if (t - t_last <= 0.2 + 1e-12) {
+      EXPECT_EQ(status[0], st::KeypointStatus::kHeld) << t - t_last;
+      ASSERT_TRUE(out.points[0].valid);
+      EXPECT_EQ(out.points[0].p_R, pos);
+    } else {
+      EXPECT_EQ(status[0], st::KeypointStatus::kLost) << t - t_last;
+      EXPECT_FALSE(out.points[0].valid);
+    }
+  }
+  // Reacquired far away: the stale history is gone, the new position comes at once.
+  const Eigen::Vector3d moved(-0.5, 0.3, 0.2);
+  f.update(measured(t + 0.03, moved), out, status);
+  EXPECT_EQ(out.points[0].p_R, moved);
+  // Unseen keypoints are invalid from the start.
+  EXPECT_FALSE(out.points[5].valid);
+  EXPECT_EQ(status[5], st::KeypointStatus::kLost);
+}
+
+TEST(MakeObstacles, OnePerValidChosenPartWithItsValence) {
+  st::Skeleton3DParams p;
+  p.valence[static_cast<int>(Keypoint::kHead)] = 1.0;
+  p.valence[static_cast<int>(Keypoint::kLeftHand)] = -0.5;
+  p.obstacle_part.fill(false);
+  p.obstacle_part[static_cast<int>(Keypoint::kHead)] = true;
+  p.obstacle_part[static_cast<int>(Keypoint::kLeftHand)] = true;
+  p.obstacle_part[static_cast<int>(Keypoint::kRightHand)] = true;
+  Skeleton3D s;
+  s.t = 1.5;
+  s.points[static_cast<int>(Keypoint::kHead)] = {Eigen::Vector3d(-1, 0, 0.5), true};
+  s.points[static_cast<int>(Keypoint::kLeftHand)] = {Eigen::Vector3d(-0.5, -0.2, 0.1), true};
+  s.points[static_cast<int>(Keypoint::kLeftKnee)] = {Eigen::Vector3d(-1, 0, -0.3),
+                                                     true};  // not chosen
+  ppsbed::core::Obstacles obs;
+  obs.items.reserve(ppsbed::core::kNumKeypoints);
+  st::makeObstacles(s, p, obs);
+  ASSERT_EQ(obs.items.size(), 2u);  // r_hand is chosen but invalid
+  EXPECT_EQ(obs.t, 1.5);
+  EXPECT_EQ(obs.items[0].part, Keypoint::kHead);
+  EXPECT_EQ(obs.items[0].valence, 1.0);
+  EXPECT_EQ(obs.items[0].radius, 0.035);
+  EXPECT_EQ(obs.items[1].part, Keypoint::kLeftHand);
+  EXPECT_EQ(obs.items[1].valence, -0.5);
+  EXPECT_EQ(obs.items[1].p_R, Eigen::Vector3d(-0.5, -0.2, 0.1));
+}
