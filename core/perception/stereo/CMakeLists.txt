@@ -5,4 +5,5 @@ ppsbed_add_module(stereo
   TESTS synthetic_scene.cpp rectify_test.cpp disparity_test.cpp skeleton3d_test.cpp
         limb_constraints_test.cpp perception_error_test.cpp stereo_pipeline_test.cpp
         stereo_config_test.cpp stereo_badinput_test.cpp
-  TEST_DEPS ppsbed::kinematics)
+  TEST_DEPS ppsbed::kinematics
+  BENCHMARKS stereo_bench.cpp ../core/perception/stereo/synthetic_scene.cpp)

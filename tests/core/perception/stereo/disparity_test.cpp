@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/perception/stereo/rectify.hpp"
@@ -70,16 +69,6 @@ TEST(SgbmMatcher, PlaneAtOneMetreSubPixel) {
   cv::Mat d;
   m->compute(r.left, r.right, d);
   ASSERT_EQ(d.type(), CV_32FC1);
-  if (getenv("STEREO_DEBUG")) {
-    cv::imwrite("/tmp/st_l.png", r.left);
-    cv::imwrite("/tmp/st_r.png", r.right);
-    cv::Mat v;
-    d.convertTo(v, CV_8U, 2.5);
-    cv::imwrite("/tmp/st_d.png", v);
-    cv::Mat tv;
-    r.truth.convertTo(tv, CV_8U, 2.5);
-    cv::imwrite("/tmp/st_t.png", tv);
-  }
   const auto q = st::evaluateDisparity(d, r.truth, matchableMask(r.truth, 96));
   std::printf("plane 1 m: pixels %d  EPE %.3f px  bad1 %.4f  bad3 %.4f  invalid %.4f\n", q.pixels,
               q.epe_px, q.bad1_rate, q.bad3_rate, q.invalid_rate);
