@@ -34,14 +34,18 @@ nlohmann::ordered_json toJson(const Options& o, const cv::Mat& img, const Keypoi
   nlohmann::ordered_json kps = nlohmann::ordered_json::object();
   for (int k = 0; k < kNumKeypoints; ++k) {
     const Keypoint2D& p = r.keypoints.points[k];
-    kps[std::string(kKeypointNames[k])] = {{"u_px", p.uv_px.x()}, {"v_px", p.uv_px.y()},
-                                            {"confidence", p.confidence}, {"valid", p.valid}};
+    kps[std::string(kKeypointNames[k])] = {{"u_px", p.uv_px.x()},
+                                           {"v_px", p.uv_px.y()},
+                                           {"confidence", p.confidence},
+                                           {"valid", p.valid}};
   }
   j["keypoints"] = kps;
   nlohmann::ordered_json lms = nlohmann::ordered_json::array();
   if (r.landmarks) {
     for (const Landmark& l : *r.landmarks) {
-      lms.push_back({{"u_px", l.uv_px.x()}, {"v_px", l.uv_px.y()}, {"visibility", l.visibility},
+      lms.push_back({{"u_px", l.uv_px.x()},
+                     {"v_px", l.uv_px.y()},
+                     {"visibility", l.visibility},
                      {"presence", l.presence}});
     }
   }
@@ -88,9 +92,8 @@ void setup(CLI::App& app) {
   app.callback([o] { run(*o); });
 }
 
-const ppsbed::cli::Registration reg{"keypoints",
-                                    "human keypoints in an image with BlazePose (JSON + overlay)",
-                                    setup};
+const ppsbed::cli::Registration reg{
+    "keypoints", "human keypoints in an image with BlazePose (JSON + overlay)", setup};
 
 }  // namespace
 #endif

@@ -10,9 +10,29 @@ ppsbed_add_module(keypoints
 # "integration", so the sanitizer job (label "unit") does not run them.
 if(NOT PPSBED_UNIT_ONLY)
   set(kp_tests ${PROJECT_SOURCE_DIR}/tests/core/perception/keypoints)
-  add_executable(keypoints_integration_tests ${kp_tests}/onnx_conversion_test.cpp)
+  add_executable(keypoints_integration_tests ${kp_tests}/onnx_conversion_test.cpp
+    ${kp_tests}/blazepose_test.cpp)
   target_link_libraries(keypoints_integration_tests PRIVATE ppsbed_keypoints nlohmann_json::nlohmann_json
     GTest::gtest GTest::gtest_main)
   gtest_discover_tests(keypoints_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
 endif()
+
+# The accuracy test on rendered frames needs sim/render and sim/human's mannequin, which are
+# declared after core/: decide at the end of the configure step, once every target exists.
+function(ppsbed_keypoints_render_test)
+  if(PPSBED_UNIT_ONLY OR NOT TARGET ppsbed_render OR NOT TARGET ppsbed_human)
+    return()
+  endif()
+  get_target_property(human_sources ppsbed_human SOURCES)
+  if(NOT "mannequin.cpp" IN_LIST human_sources OR NOT "makehuman.cpp" IN_LIST human_sources)
+    return()
+  endif()
+  add_executable(keypoints_render_tests
+    ${PROJECT_SOURCE_DIR}/tests/core/perception/keypoints/blazepose_render_test.cpp)
+  target_link_libraries(keypoints_render_tests PRIVATE ppsbed_keypoints ppsbed_render ppsbed_human
+    GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(keypoints_render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL ppsbed_keypoints_render_test)

@@ -32,8 +32,8 @@ struct TrueKeypoints2D {
 };
 
 struct KeypointsInput {
-  double t = 0.0;          // sim time of the image (s)
-  cv::Mat left_bgr;        // CV_8UC3; needed by blazepose
+  double t = 0.0;                        // sim time of the image (s)
+  cv::Mat left_bgr;                      // CV_8UC3; needed by blazepose
   std::optional<TrueKeypoints2D> truth;  // needed by oracle2d
 };
 
@@ -45,9 +45,9 @@ struct KeypointsOutput {
   KeypointsStatus status = KeypointsStatus::kNoPerson;
   // BlazePose details (debug, overlays); defaults for oracle2d.
   bool detector_ran = false;
-  double detection_score = 0.0;  // of the detection that seeded the ROI, when it ran
-  double pose_presence = 0.0;    // the landmark network's pose flag
-  Roi roi;                       // the ROI the landmarks were found in (continuous pixels)
+  double detection_score = 0.0;        // of the detection that seeded the ROI, when it ran
+  double pose_presence = 0.0;          // the landmark network's pose flag
+  Roi roi;                             // the ROI the landmarks were found in (continuous pixels)
   std::optional<Landmarks> landmarks;  // all 33 BlazePose landmarks
 };
 

@@ -18,8 +18,9 @@ cv::Mat readImageBgr(const std::string& path) {
     throw std::invalid_argument(path + ": cannot read the image (" + e.err + ")");
   }
   if (img.empty()) {
-    throw std::invalid_argument(path + ": cannot read the image (empty, truncated or not an "
-                                       "image format OpenCV decodes)");
+    throw std::invalid_argument(path +
+                                ": cannot read the image (empty, truncated or not an "
+                                "image format OpenCV decodes)");
   }
   return img;
 }

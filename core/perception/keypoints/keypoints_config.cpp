@@ -7,24 +7,30 @@ namespace cfg = ppsbed::core::config;
 cfg::NodePtr keypointsSchema() {
   return cfg::Map(
       {{"backend", cfg::String("blazepose", "2D keypoint backend", {"blazepose", "oracle2d"})},
-       {"latency_s", cfg::Double(0.0, "delay (sim time) before a frame's keypoints are used; "
-                                      "applied by the runner", 0.0, 1.0)},
+       {"latency_s", cfg::Double(0.0,
+                                 "delay (sim time) before a frame's keypoints are used; "
+                                 "applied by the runner",
+                                 0.0, 1.0)},
        {"blazepose",
-        cfg::Map({{"model", cfg::String("lite", "landmark network", {"lite", "full", "heavy"})},
-                  {"model_dir", cfg::String("", "directory of the ONNX models (empty: "
-                                                "$PPSBED_POSE_MODELS or models/pose/onnx)")},
-                  {"threads", cfg::Int(1, "OpenCV DNN threads (process-wide)", 1, 64)},
-                  {"detector_score_min", cfg::Double(0.5, "minimum person-detector score", 0.0, 1.0)},
-                  {"pose_presence_min",
-                   cfg::Double(0.5, "pose flag below which tracking is lost", 0.0, 1.0)},
-                  {"visibility_min",
-                   cfg::Double(0.5, "landmark visibility below which a keypoint is invalid", 0.0, 1.0)}},
-                 "BlazePose (detector + landmark network through OpenCV DNN)")},
+        cfg::Map(
+            {{"model", cfg::String("lite", "landmark network", {"lite", "full", "heavy"})},
+             {"model_dir", cfg::String("",
+                                       "directory of the ONNX models (empty: "
+                                       "$PPSBED_POSE_MODELS or models/pose/onnx)")},
+             {"threads", cfg::Int(1, "OpenCV DNN threads (process-wide)", 1, 64)},
+             {"detector_score_min", cfg::Double(0.5, "minimum person-detector score", 0.0, 1.0)},
+             {"pose_presence_min",
+              cfg::Double(0.5, "pose flag below which tracking is lost", 0.0, 1.0)},
+             {"visibility_min",
+              cfg::Double(0.5, "landmark visibility below which a keypoint is invalid", 0.0, 1.0)}},
+            "BlazePose (detector + landmark network through OpenCV DNN)")},
        {"oracle2d",
-        cfg::Map({{"noise_px", cfg::Double(1.0, "std. dev. of the pixel noise per axis (px)", 0.0, 100.0)},
-                  {"dropout", cfg::Double(0.0, "probability a visible keypoint is missed", 0.0, 1.0)},
-                  {"seed", cfg::Int(1, "seed of the noise and dropout", 0, 9.007199254740992e15)}},
-                 "true keypoints with Gaussian noise and dropout")}},
+        cfg::Map(
+            {{"noise_px",
+              cfg::Double(1.0, "std. dev. of the pixel noise per axis (px)", 0.0, 100.0)},
+             {"dropout", cfg::Double(0.0, "probability a visible keypoint is missed", 0.0, 1.0)},
+             {"seed", cfg::Int(1, "seed of the noise and dropout", 0, 9.007199254740992e15)}},
+            "true keypoints with Gaussian noise and dropout")}},
       "2D human keypoints in the left image");
 }
 

@@ -8,9 +8,9 @@
 //               detector_score_min: 0.5, pose_presence_min: 0.5, visibility_min: 0.5}
 //   oracle2d:  {noise_px: 1.0, dropout: 0.0, seed: 1}
 // describe(*keypointsSchema()) prints every key with its default and range.
+#include <yaml-cpp/yaml.h>
 #include <memory>
 #include <string>
-#include <yaml-cpp/yaml.h>
 
 #include "core/config/schema.hpp"
 #include "core/perception/keypoints/blazepose.hpp"

@@ -10,8 +10,8 @@
 
 namespace ppsbed::core::keypoints {
 
-inline constexpr int kNumLandmarks = 33;     // body landmarks of BlazePose
-inline constexpr int kNumModelPoints = 39;   // + 6 auxiliary points (33: ROI centre, 34: ROI scale)
+inline constexpr int kNumLandmarks = 33;    // body landmarks of BlazePose
+inline constexpr int kNumModelPoints = 39;  // + 6 auxiliary points (33: ROI centre, 34: ROI scale)
 
 // One landmark as estimated by the landmark network.
 struct Landmark {

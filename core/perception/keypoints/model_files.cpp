@@ -7,9 +7,12 @@ namespace ppsbed::core::keypoints {
 
 const char* landmarkModelName(LandmarkModel m) {
   switch (m) {
-    case LandmarkModel::kLite: return "lite";
-    case LandmarkModel::kFull: return "full";
-    case LandmarkModel::kHeavy: return "heavy";
+    case LandmarkModel::kLite:
+      return "lite";
+    case LandmarkModel::kFull:
+      return "full";
+    case LandmarkModel::kHeavy:
+      return "heavy";
   }
   return "lite";
 }
@@ -37,14 +40,16 @@ cv::dnn::Net loadOnnxNet(const std::string& path) {
   namespace fs = std::filesystem;
   const std::string remedy = " (run tools/pose/fetch_models, or tools/setup, to make it)";
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw ModelFileError("pose model " + path + " is missing" + remedy);
-  if (fs::file_size(path, ec) == 0) throw ModelFileError("pose model " + path + " is empty" + remedy);
+  if (!fs::is_regular_file(path, ec))
+    throw ModelFileError("pose model " + path + " is missing" + remedy);
+  if (fs::file_size(path, ec) == 0)
+    throw ModelFileError("pose model " + path + " is empty" + remedy);
   cv::dnn::Net net;
   try {
     net = cv::dnn::readNetFromONNX(path);
   } catch (const cv::Exception& e) {
-    throw ModelFileError("pose model " + path + " is not a readable ONNX network (" + e.err +
-                         ")" + " — delete it and run tools/pose/fetch_models to rebuild it");
+    throw ModelFileError("pose model " + path + " is not a readable ONNX network (" + e.err + ")" +
+                         " — delete it and run tools/pose/fetch_models to rebuild it");
   }
   if (net.empty()) {
     throw ModelFileError("pose model " + path + " holds no network — delete it and run " +

@@ -19,7 +19,8 @@ cv::Mat drawKeypoints(const cv::Mat& bgr, const KeypointsOutput& result) {
     const double h = result.roi.side_px / 2;
     std::vector<cv::Point> corners;
     for (const auto& [x, y] : {std::pair{-h, -h}, {h, -h}, {h, h}, {-h, h}}) {
-      const Eigen::Vector2d p = result.roi.centre_px + Eigen::Vector2d(c * x - s * y, s * x + c * y) -
+      const Eigen::Vector2d p = result.roi.centre_px +
+                                Eigen::Vector2d(c * x - s * y, s * x + c * y) -
                                 Eigen::Vector2d(0.5, 0.5);
       corners.emplace_back(int(std::lround(p.x())), int(std::lround(p.y())));
     }

@@ -51,8 +51,10 @@ std::vector<PoseDetection> decodeDetections(const float* boxes, const float* log
 
 namespace {
 double iou(const PoseDetection& a, const PoseDetection& b) {
-  const Eigen::Vector2d a0 = a.box_centre_px - a.box_size_px / 2, a1 = a.box_centre_px + a.box_size_px / 2;
-  const Eigen::Vector2d b0 = b.box_centre_px - b.box_size_px / 2, b1 = b.box_centre_px + b.box_size_px / 2;
+  const Eigen::Vector2d a0 = a.box_centre_px - a.box_size_px / 2,
+                        a1 = a.box_centre_px + a.box_size_px / 2;
+  const Eigen::Vector2d b0 = b.box_centre_px - b.box_size_px / 2,
+                        b1 = b.box_centre_px + b.box_size_px / 2;
   const double w = std::min(a1.x(), b1.x()) - std::max(a0.x(), b0.x());
   const double h = std::min(a1.y(), b1.y()) - std::max(a0.y(), b0.y());
   if (w <= 0 || h <= 0) return 0.0;
@@ -111,14 +113,12 @@ std::vector<PoseDetection> PoseDetector::detect(const cv::Mat& bgr) {
                          std::to_string(boxes.total()) + ", " + std::to_string(logits.total()) +
                          "): rebuild the models with tools/pose/fetch_models");
   }
-  auto dets = weightedNms(decodeDetections(boxes.ptr<float>(), logits.ptr<float>(), anchors_,
-                                           kInputSize, min_score_),
-                          0.3);
+  auto dets = weightedNms(
+      decodeDetections(boxes.ptr<float>(), logits.ptr<float>(), anchors_, kInputSize, min_score_),
+      0.3);
   // Normalised letterbox square -> continuous image coordinates.
   for (auto& d : dets) {
-    const auto to_image = [&](const Eigen::Vector2d& q) {
-      return cropToImage(box, 1, q);
-    };
+    const auto to_image = [&](const Eigen::Vector2d& q) { return cropToImage(box, 1, q); };
     d.box_centre_px = to_image(d.box_centre_px);
     d.box_size_px *= box.side_px;
     for (auto& k : d.keypoints_px) k = to_image(k);

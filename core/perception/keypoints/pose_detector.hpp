@@ -19,7 +19,7 @@ namespace ppsbed::core::keypoints {
 // One detected person; positions in continuous image coordinates (pixels; the top-left
 // pixel spans [0, 1]²).
 struct PoseDetection {
-  double score = 0.0;                       // [0, 1]
+  double score = 0.0;  // [0, 1]
   Eigen::Vector2d box_centre_px = Eigen::Vector2d::Zero();
   Eigen::Vector2d box_size_px = Eigen::Vector2d::Zero();
   std::array<Eigen::Vector2d, 4> keypoints_px{};

@@ -30,9 +30,9 @@ cv::Mat cropToImageAffine(const Roi& roi, int crop_size) {
   const double c = std::cos(roi.rotation), sn = std::sin(roi.rotation);
   // p_cont = centre + R (s (i + 0.5) − side/2);  p_index = p_cont − 0.5
   const Eigen::Vector2d k(0.5 * s - roi.side_px / 2, 0.5 * s - roi.side_px / 2);
-  const Eigen::Vector2d offset =
-      roi.centre_px + Eigen::Vector2d(c * k.x() - sn * k.y(), sn * k.x() + c * k.y()) -
-      Eigen::Vector2d(0.5, 0.5);
+  const Eigen::Vector2d offset = roi.centre_px +
+                                 Eigen::Vector2d(c * k.x() - sn * k.y(), sn * k.x() + c * k.y()) -
+                                 Eigen::Vector2d(0.5, 0.5);
   cv::Mat m = (cv::Mat_<double>(2, 3) << c * s, -sn * s, offset.x(), sn * s, c * s, offset.y());
   return m;
 }

@@ -35,14 +35,18 @@ fs::path tempDir(const std::string& name) {
 
 TEST(KeypointsBadInput, UnknownBackendAndModelInConfig) {
   const auto s = keypointsSchema();
-  const std::string m1 = messageOf([&] { cfg::resolve(*s, YAML::Load("backend: blazpose"), "s.yaml"); });
+  const std::string m1 =
+      messageOf([&] { cfg::resolve(*s, YAML::Load("backend: blazpose"), "s.yaml"); });
   EXPECT_NE(m1.find("s.yaml"), std::string::npos) << m1;
   EXPECT_NE(m1.find("backend"), std::string::npos) << m1;
-  const std::string m2 = messageOf([&] { cfg::resolve(*s, YAML::Load("blazepose: {model: medium}"), "s.yaml"); });
+  const std::string m2 =
+      messageOf([&] { cfg::resolve(*s, YAML::Load("blazepose: {model: medium}"), "s.yaml"); });
   EXPECT_NE(m2.find("model"), std::string::npos) << m2;
-  const std::string m3 = messageOf([&] { cfg::resolve(*s, YAML::Load("oracle2d: {dropout: 1.5}"), "s.yaml"); });
+  const std::string m3 =
+      messageOf([&] { cfg::resolve(*s, YAML::Load("oracle2d: {dropout: 1.5}"), "s.yaml"); });
   EXPECT_NE(m3.find("dropout"), std::string::npos) << m3;
-  const std::string m4 = messageOf([&] { cfg::resolve(*s, YAML::Load("blazepose: {treads: 2}"), "s.yaml"); });
+  const std::string m4 =
+      messageOf([&] { cfg::resolve(*s, YAML::Load("blazepose: {treads: 2}"), "s.yaml"); });
   EXPECT_NE(m4.find("threads"), std::string::npos) << m4;  // did you mean
   EXPECT_THROW(landmarkModelFromName("medium"), std::invalid_argument);
 }

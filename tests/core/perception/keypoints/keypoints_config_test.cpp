@@ -8,7 +8,8 @@ namespace {
 namespace cfg = ppsbed::core::config;
 
 TEST(KeypointsConfig, DefaultsAreBlazePoseLite) {
-  const auto c = keypointsConfigFromNode(cfg::resolve(*keypointsSchema(), YAML::Load("{}"), "s.yaml"));
+  const auto c =
+      keypointsConfigFromNode(cfg::resolve(*keypointsSchema(), YAML::Load("{}"), "s.yaml"));
   EXPECT_EQ(c.backend, "blazepose");
   EXPECT_EQ(c.blazepose.model, LandmarkModel::kLite);
   EXPECT_EQ(c.blazepose.threads, 1);
@@ -19,7 +20,8 @@ TEST(KeypointsConfig, DefaultsAreBlazePoseLite) {
 
 TEST(KeypointsConfig, OracleFromFileAndOverride) {
   auto schema = keypointsSchema();
-  YAML::Node doc = YAML::Load("backend: oracle2d\noracle2d: {noise_px: 2.0, dropout: 0.1, seed: 42}");
+  YAML::Node doc =
+      YAML::Load("backend: oracle2d\noracle2d: {noise_px: 2.0, dropout: 0.1, seed: 42}");
   cfg::applyOverride(*schema, doc, "oracle2d.noise_px=3.5");
   const auto c = keypointsConfigFromNode(cfg::resolve(*schema, doc, "s.yaml"));
   EXPECT_EQ(c.backend, "oracle2d");
@@ -31,8 +33,8 @@ TEST(KeypointsConfig, OracleFromFileAndOverride) {
 }
 
 TEST(KeypointsConfig, ModelChoiceIsRead) {
-  const auto c = keypointsConfigFromNode(
-      cfg::resolve(*keypointsSchema(), YAML::Load("blazepose: {model: heavy, threads: 2}"), "s.yaml"));
+  const auto c = keypointsConfigFromNode(cfg::resolve(
+      *keypointsSchema(), YAML::Load("blazepose: {model: heavy, threads: 2}"), "s.yaml"));
   EXPECT_EQ(c.blazepose.model, LandmarkModel::kHeavy);
   EXPECT_EQ(c.blazepose.threads, 2);
 }

@@ -46,7 +46,7 @@ TEST(Variates, UniformAndBoxMullerMoments) {
   EXPECT_NEAR(su / n, 0.5, 5 * std::sqrt(1.0 / 12 / n));
   EXPECT_NEAR(sz / (2 * n), 0.0, 5 / std::sqrt(2.0 * n));
   EXPECT_NEAR(szz / (2 * n), 1.0, 5 * std::sqrt(2.0 / (2 * n)));
-  EXPECT_NEAR(sz4 / n, 3.0, 5 * std::sqrt(96.0 / n));  // normal kurtosis
+  EXPECT_NEAR(sz4 / n, 3.0, 5 * std::sqrt(96.0 / n));     // normal kurtosis
   EXPECT_NEAR(sprod / n, 0.0, 5 / std::sqrt(double(n)));  // the pair is uncorrelated
 }
 
@@ -94,7 +94,8 @@ TEST(Oracle2D, DropoutRateAndInvisiblePoints) {
 }
 
 TEST(Oracle2D, SameSeedSameBytesOtherSeedOtherNoise) {
-  Oracle2D a({.noise_px = 1.0, .dropout = 0.2, .seed = 5}), b({.noise_px = 1.0, .dropout = 0.2, .seed = 5}),
+  Oracle2D a({.noise_px = 1.0, .dropout = 0.2, .seed = 5}),
+      b({.noise_px = 1.0, .dropout = 0.2, .seed = 5}),
       c({.noise_px = 1.0, .dropout = 0.2, .seed = 6});
   const KeypointsInput in = truthInput();
   bool differs = false;
