@@ -7,3 +7,16 @@ ppsbed_add_module(stereo
         stereo_config_test.cpp stereo_badinput_test.cpp
   TEST_DEPS ppsbed::kinematics
   BENCHMARKS stereo_bench.cpp ../core/perception/stereo/synthetic_scene.cpp)
+
+# End-to-end on frames from sim/render (needs EGL): its own binary, label "integration".
+# sim/ is configured after core/, so test for the folder, not the target.
+if(EXISTS ${PROJECT_SOURCE_DIR}/sim/render/CMakeLists.txt AND NOT PPSBED_UNIT_ONLY)
+  add_executable(stereo_integration_tests
+    ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/stereo_render_test.cpp)
+  target_link_libraries(stereo_integration_tests PRIVATE ppsbed_stereo ppsbed_render
+    ppsbed_kinematics GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(stereo_integration_tests
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS integration)
+endif()
