@@ -12,6 +12,7 @@
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 #include "sim/world/mesh_loader.hpp"
 
@@ -56,6 +57,7 @@ struct RobotWorld::Impl {
   std::vector<Eigen::Isometry3d> X_CL;
   std::vector<int> dof_link;   // movable index → Bullet link
   std::vector<int> body_link;  // URDF link → the URDF link whose body carries it
+  std::vector<double> locked;  // movable index → locked value (rad), NaN if it moves
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
@@ -76,12 +78,21 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
   const std::size_t L = model.links.size();
   std::vector<int> body_of(L, 0);                 // URDF link → body (URDF link index)
   std::vector<Eigen::Isometry3d> X_BL(L, Eigen::Isometry3d::Identity());  // link in its body frame
+  I.locked.assign(model.numPositions(), std::nan(""));
+  for (const auto& [name, value] : params.locked_joints) {
+    const kin::Joint& j = model.joints[model.jointIndex(name)];
+    if (j.movable_index < 0) throw kin::ModelError(model.source + ": joint '" + name + "' is fixed, cannot lock it");
+    I.locked[j.movable_index] = std::clamp(value, j.lower, j.upper);
+  }
+  auto isLocked = [&](const kin::Joint& j) { return j.movable_index >= 0 && !std::isnan(I.locked[j.movable_index]); };
   for (const kin::Joint& j : model.joints) {
-    if (j.type == kin::JointType::kRevolute) {
+    if (j.type == kin::JointType::kRevolute && !isLocked(j)) {
       body_of[j.child_link] = j.child_link;
     } else {
       body_of[j.child_link] = body_of[j.parent_link];
-      X_BL[j.child_link] = X_BL[j.parent_link] * j.X_PJ;
+      Eigen::Isometry3d X_PL = j.X_PJ;
+      if (isLocked(j)) X_PL = X_PL * Eigen::AngleAxisd(I.locked[j.movable_index], j.axis_J);
+      X_BL[j.child_link] = X_BL[j.parent_link] * X_PL;
     }
   }
   // Composite mass, COM and inertia of each body, in the body's link frame.
@@ -133,7 +144,7 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
   I.body->setBaseWorldTransform(toBt(params.X_WR * X_BC[0]));
   I.dof_link.assign(model.numPositions(), -1);
   for (const kin::Joint& j : model.joints) {
-    if (j.type != kin::JointType::kRevolute) continue;
+    if (j.type != kin::JointType::kRevolute || isLocked(j)) continue;
     const int c = j.child_link, p = j.parent_link;
     const Eigen::Isometry3d X_CpJ = I.X_CL[p] * j.X_PJ;   // joint frame in the parent COM frame
     const Eigen::Isometry3d X_CcJ = I.X_CL[c];            // joint frame = child link frame at q = 0
@@ -204,12 +215,14 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
   }
 
   // Position-direct servos and joint limits.
+  I.motors.resize(model.numPositions());
   for (int k = 0; k < model.numPositions(); ++k) {
+    if (I.dof_link[k] < 0) continue;  // locked
     const kin::Joint& j = model.joints[model.movable[k]];
     const double max_impulse = (j.effort_limit > 0 ? j.effort_limit : 40.0) * params.time_step;
     auto motor = std::make_unique<btMultiBodyJointMotor>(I.body.get(), I.dof_link[k], 0.0, max_impulse);
     I.world->addMultiBodyConstraint(motor.get());
-    I.motors.push_back(std::move(motor));
+    I.motors[k] = std::move(motor);
     auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), I.dof_link[k], j.lower, j.upper);
     I.world->addMultiBodyConstraint(limit.get());
     I.limits.push_back(std::move(limit));
@@ -222,7 +235,8 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
 
 RobotWorld::~RobotWorld() {
   Impl& I = *impl_;
-  for (auto& m : I.motors) I.world->removeMultiBodyConstraint(m.get());
+  for (auto& m : I.motors)
+    if (m) I.world->removeMultiBodyConstraint(m.get());
   for (auto& l : I.limits) I.world->removeMultiBodyConstraint(l.get());
   for (auto& c : I.colliders) I.world->removeCollisionObject(c.get());
   I.world->removeMultiBody(I.body.get());
@@ -234,6 +248,7 @@ void RobotWorld::resetJointPositions(const Eigen::VectorXd& q) {
                                 std::to_string(model_.numPositions()) + " joint values");
   Impl& I = *impl_;
   for (int k = 0; k < q.size(); ++k) {
+    if (I.dof_link[k] < 0) continue;  // locked joints keep their value
     I.body->setJointPos(I.dof_link[k], q[k]);
     I.body->setJointVel(I.dof_link[k], 0.0);
   }
@@ -252,6 +267,7 @@ void RobotWorld::setPositionTargets(const Eigen::VectorXd& q_target) {
 void RobotWorld::step() {
   Impl& I = *impl_;
   for (int k = 0; k < model_.numPositions(); ++k) {
+    if (I.dof_link[k] < 0) continue;
     const double q = I.body->getJointPos(I.dof_link[k]);
     const double v = std::clamp((I.target[k] - q) / params_.servo_time_constant, -params_.velocity_cap,
                                 params_.velocity_cap);
@@ -263,13 +279,14 @@ void RobotWorld::step() {
 
 Eigen::VectorXd RobotWorld::jointPositions() const {
   Eigen::VectorXd q(model_.numPositions());
-  for (int k = 0; k < q.size(); ++k) q[k] = impl_->body->getJointPos(impl_->dof_link[k]);
+  for (int k = 0; k < q.size(); ++k)
+    q[k] = impl_->dof_link[k] < 0 ? impl_->locked[k] : impl_->body->getJointPos(impl_->dof_link[k]);
   return q;
 }
 
 Eigen::VectorXd RobotWorld::jointVelocities() const {
   Eigen::VectorXd v(model_.numPositions());
-  for (int k = 0; k < v.size(); ++k) v[k] = impl_->body->getJointVel(impl_->dof_link[k]);
+  for (int k = 0; k < v.size(); ++k) v[k] = impl_->dof_link[k] < 0 ? 0.0 : impl_->body->getJointVel(impl_->dof_link[k]);
   return v;
 }
 

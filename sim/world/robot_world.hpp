@@ -12,7 +12,9 @@
 // Frames: the robot's root R sits at X_WR in the world W. Bullet works in link centre-of-
 // mass frames (principal axes); everything this class returns is in URDF link frames.
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/kinematics/robot_model.hpp"
@@ -26,7 +28,11 @@ struct WorldParams {
   double servo_time_constant = 0.005;        // s: how fast the servo closes the position error
   double velocity_cap = 200.0 * M_PI / 180;  // rad/s: position-direct velocity cap (maintainers' peak)
   double min_link_mass = 1e-3;               // kg: massless bodies get this (Bullet needs > 0)
-  int solver_iterations = 10;                // Bullet constraint-solver iterations per step
+  int solver_iterations = 10;
+  // Revolute joints held at a fixed value for the whole run (name → rad): Bullet treats them
+  // as fixed joints, so joints that nothing commands (the other arm, the head, a fixed
+  // torso) cost nothing to simulate. Their positions read back as the locked value.
+  std::map<std::string, double> locked_joints;                // Bullet constraint-solver iterations per step
 };
 
 class RobotWorld {

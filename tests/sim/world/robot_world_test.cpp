@@ -107,3 +107,25 @@ TEST(RobotWorld, RejectsNonFiniteTargets) {
   t[0] = std::nan("");
   EXPECT_THROW(world.setPositionTargets(t), std::invalid_argument);
 }
+
+TEST(RobotWorld, LockedJointsStayAndTheRestMatchesFk) {
+  WorldParams p;
+  const auto& m = icub();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.numPositions());
+  q[index(m, "r_elbow")] = 0.7;
+  q[index(m, "neck_pitch")] = -0.3;
+  q[index(m, "l_elbow")] = 0.5;
+  for (const char* j : {"r_elbow", "neck_pitch", "torso_pitch", "torso_roll", "torso_yaw"})
+    p.locked_joints[j] = q[index(m, j)];
+  RobotWorld world(m, p);
+  world.resetJointPositions(q);
+  for (int i = 0; i < 200; ++i) world.step();
+  EXPECT_DOUBLE_EQ(world.jointPositions()[index(m, "r_elbow")], 0.7);
+  EXPECT_DOUBLE_EQ(world.jointPositions()[index(m, "neck_pitch")], -0.3);
+  EXPECT_NEAR(world.jointPositions()[index(m, "l_elbow")], 0.5, 2e-3);
+  std::vector<Eigen::Isometry3d> X_WL, X_RL;
+  world.linkPoses(X_WL);
+  kin::linkPoses(m, world.jointPositions(), X_RL);
+  for (std::size_t l = 0; l < X_RL.size(); ++l)
+    EXPECT_LT(((p.X_WR * X_RL[l]).translation() - X_WL[l].translation()).norm(), 1e-9) << m.links[l].name;
+}
