@@ -248,8 +248,17 @@ void ReachingController::fail(ControlEvent e, QpStatus status) {
 void ReachingController::finish(const VecN& qdot) {
   out_.qdot_star = qdot;
   if (params_.filter == FilterMode::kVelocity) {
+    // The filtered velocity f may leave the feasible set; q̇* is inside it, and so is every
+    // point of the segment q̇* + α (f − q̇*) up to the largest α ≤ 1 that keeps the rows.
     const VecN& f = velocity_filter_.step(qdot);
-    out_.qdot_cmd = f.cwiseMax(out_.box_lo).cwiseMin(out_.box_hi);
+    VecN d = f.cwiseMax(out_.box_lo).cwiseMin(out_.box_hi) - qdot;
+    double alpha = 1.0;
+    for (int r = 0; r < qp_.numRows(); ++r) {
+      const double ad = qp_.A.row(r).dot(d), ax = qp_.A.row(r).dot(qdot);
+      if (ad > 0.0) alpha = std::min(alpha, std::max(0.0, (qp_.ub_a[r] - ax) / ad));
+      if (ad < 0.0) alpha = std::min(alpha, std::max(0.0, (qp_.lb_a[r] - ax) / ad));
+    }
+    out_.qdot_cmd = qdot + alpha * d;
   } else {
     out_.qdot_cmd = qdot;
   }

@@ -20,11 +20,11 @@
 // reshapes the velocity bounds (avoidance.hpp): forearm points act on the joints up to the
 // elbow (the torso's too when it is controlled), hand points on all of them.
 //
-// The solution (or, in FilterMode::kVelocity, its minimum-jerk filtered version clipped to
-// the same bounds) is integrated to joint position targets q_cmd (for position-direct
-// motors), clamped to the joint limits. Any non-finite input or solver failure yields the
-// safe command q̇ = 0, a status and an event in the ControlStep; the controller never
-// emits NaN and never commands a position outside the joint limits.
+// The solution (or, in FilterMode::kVelocity, its minimum-jerk filtered version, pulled
+// back towards q̇* as far as needed to keep the box and the cable rows) is integrated to joint
+// position targets q_cmd (for position-direct motors), clamped to the joint limits. Any non-finite
+// input or solver failure yields the safe command q̇ = 0, a status and an event in the ControlStep;
+// the controller never emits NaN and never commands a position outside the joint limits.
 //
 // step() allocates nothing (all state is preallocated), with the default active-set solver.
 #include <Eigen/Geometry>

@@ -44,7 +44,7 @@ struct IpoptOptions {
     o.tol = 1e-10;
     o.constr_viol_tol = 1e-10;
     o.acceptable_iter = 15;
-    o.max_cpu_time = 10.0;
+    o.max_cpu_time = 1e6;  // Ipopt 3.11 counts CPU time from the application's creation
     o.nlp_scaling_method = "none";
     o.hessian_approximation = "exact";
     o.new_application_per_solve = false;

@@ -6,8 +6,10 @@
 // over the trajectory time T, and advances along it by dt. With a constant u this is the
 // linear time-invariant system
 //     p⃛ = 60 (u − p) / T³ − 36 ṗ / T² − 9 p̈ / T
-// (poles in the left half plane), so a step of u gives a smooth, overshoot-free move that
-// starts exactly like the minimum-jerk move of duration T and settles to 1 % in ≈ 1.2 T.
+// (poles −3.64/T and (−2.68 ± 3.05i)/T), so a step of u gives a smooth move that starts
+// exactly like the minimum-jerk move of duration T, reaches 90 % at ≈ T and 99 % at
+// ≈ 1.2 T, and overshoots by 1.6 % before settling. A sinusoid of frequency f is passed
+// with gain |H(2πif)| (0.91 and −59° for the released circle, f = 0.27 Hz, T = 1 s).
 // Allocation-free after construction.
 #include "core/control/qp.hpp"
 
