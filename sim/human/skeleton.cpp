@@ -10,6 +10,43 @@ std::optional<Joint> jointFromName(std::string_view name) {
   return std::nullopt;
 }
 
+core::HumanPart partOfJoint(Joint j) {
+  using core::HumanPart;
+  switch (j) {
+    case Joint::kPelvis:
+    case Joint::kSpine:
+    case Joint::kChest:
+      return HumanPart::kTorso;
+    case Joint::kNeck:
+      return HumanPart::kNeck;
+    case Joint::kHead:
+      return HumanPart::kHead;
+    case Joint::kLeftShoulder:
+      return HumanPart::kLeftUpperArm;
+    case Joint::kLeftElbow:
+      return HumanPart::kLeftForearm;
+    case Joint::kLeftWrist:
+      return HumanPart::kLeftHand;
+    case Joint::kRightShoulder:
+      return HumanPart::kRightUpperArm;
+    case Joint::kRightElbow:
+      return HumanPart::kRightForearm;
+    case Joint::kRightWrist:
+      return HumanPart::kRightHand;
+    case Joint::kLeftHip:
+      return HumanPart::kLeftThigh;
+    case Joint::kLeftKnee:
+    case Joint::kLeftAnkle:
+      return HumanPart::kLeftShank;
+    case Joint::kRightHip:
+      return HumanPart::kRightThigh;
+    case Joint::kRightKnee:
+    case Joint::kRightAnkle:
+      return HumanPart::kRightShank;
+  }
+  return HumanPart::kTorso;
+}
+
 void forwardKinematics(const SkeletonModel& m, const HumanPose& pose, SkeletonState& s) {
   std::array<Eigen::Vector3d, kNumJoints> p_H;
   std::array<Eigen::Matrix3d, kNumJoints> R_HC;
@@ -68,6 +105,18 @@ void capsules(const SkeletonModel& m, const SkeletonState& s,
     out[i].p_Wb = X * c.b_bind;
     out[i].radius = c.radius;
   }
+}
+
+HumanPose bindPose(const SkeletonModel& m) {
+  HumanPose pose;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const int p = kJointParent[j];
+    const Eigen::Matrix3d R_HCj = m.R_bind_to_neutral[j].transpose();
+    const Eigen::Matrix3d R_HCp =
+        p >= 0 ? Eigen::Matrix3d(m.R_bind_to_neutral[p].transpose()) : Eigen::Matrix3d::Identity();
+    pose.q[j] = Eigen::Quaterniond(R_HCp.transpose() * R_HCj).normalized();
+  }
+  return pose;
 }
 
 void computeNeutralRotations(SkeletonModel& m) {

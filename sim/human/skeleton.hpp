@@ -53,6 +53,9 @@ inline constexpr std::array<int, kNumJoints> kJointParent = {-1, 0, 1, 2,  3,  2
 inline constexpr std::string_view jointName(Joint j) { return kJointNames[static_cast<int>(j)]; }
 std::optional<Joint> jointFromName(std::string_view name);
 inline constexpr int idx(Joint j) { return static_cast<int>(j); }
+// The body part whose surface a joint's bone carries (pelvis, spine, chest: torso; feet
+// count as shanks).
+core::HumanPart partOfJoint(Joint j);
 
 // Points on the body that are not joints (bind pose, H, m), each attached to a joint.
 enum class Site : int { kNose = 0, kHeadTop, kLeftHandTip, kRightHandTip, kLeftToe, kRightToe };
@@ -118,6 +121,9 @@ void capsules(const SkeletonModel& model, const SkeletonState& state,
 
 // A site's position in W.
 Eigen::Vector3d sitePosition(const SkeletonModel& model, const SkeletonState& state, Site s);
+
+// The pose that reproduces the bind pose (every skinning transform the identity, X_WH = I).
+HumanPose bindPose(const SkeletonModel& model);
 
 // Fills R_bind_to_neutral from `bind`: arms rotated to hang down (abducted by
 // kArmAbduction), the rest of the body as bound.

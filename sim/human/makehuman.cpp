@@ -1,0 +1,406 @@
+#include "sim/human/makehuman.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/config/schema.hpp"
+#include "sim/human/body_geometry.hpp"
+
+namespace ppsbed::sim::human {
+namespace {
+
+using core::HumanPart;
+namespace cfg = core::config;
+
+Eigen::Vector3f toH(const aiVector3D& v) { return {v.z, v.x, v.y}; }
+
+struct Slice {
+  int count = 0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double x_min = 1e9, x_max = -1e9, y_max = -1e9;
+};
+
+template <class Pred>
+Slice slice(const RawMesh& m, Pred pred) {
+  Slice s;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    if (m.submesh[v] != 0) continue;
+    const Eigen::Vector3d p = m.positions[v].cast<double>();
+    if (!pred(p)) continue;
+    ++s.count;
+    s.centroid += p;
+    s.x_min = std::min(s.x_min, p.x());
+    s.x_max = std::max(s.x_max, p.x());
+    s.y_max = std::max(s.y_max, p.y());
+  }
+  if (s.count > 0) s.centroid /= s.count;
+  return s;
+}
+
+Slice mustSlice(const char* what, const Slice& s) {
+  if (s.count < 4)
+    throw std::runtime_error(std::string("rig fit: too few mesh vertices at the ") + what +
+                             " (is this a standing human mesh?)");
+  return s;
+}
+
+// Centroid of the cross-section of a limb perpendicular to axis u at point c.
+Eigen::Vector3d limbCentre(const RawMesh& m, const Eigen::Vector3d& c, const Eigen::Vector3d& u,
+                           double half_thickness, double radius, double side) {
+  const Slice s = slice(m, [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - c;
+    const double along = d.dot(u);
+    return p.y() * side > 0 && std::abs(along) < half_thickness && (d - along * u).norm() < radius;
+  });
+  if (s.count < 4) return c;
+  // Keep the point on the plane through c.
+  return s.centroid - (s.centroid - c).dot(u) * u;
+}
+
+void put(std::ostream& o, const Eigen::Vector3d& v) {
+  o << "[" << std::fixed << std::setprecision(4) << v.x() << ", " << v.y() << ", " << v.z() << "]";
+}
+
+cfg::NodePtr rigSchema() {
+  return cfg::Map({
+      {"mesh", cfg::String("Collada/human.zae", "mesh the rig fits (for reference)")},
+      {"vertices", cfg::Int(0, "vertex count of that mesh (checked at load)", 0)},
+      {"height", cfg::RequiredDouble("height of the mesh in the bind pose (m)", 0.3, 3.0)},
+      {"offset", cfg::Vector({0, 0, 0}, "added to the mesh vertices after the axis change (m)", 3)},
+      {"joints", cfg::OpenMap(cfg::RequiredVector("joint position, bind pose, H (m)", 3))},
+      {"sites", cfg::OpenMap(cfg::RequiredVector("site position, bind pose, H (m)", 3))},
+      {"capsules",
+       cfg::OpenMap(cfg::Map({{"joint", cfg::RequiredString("joint that carries it")},
+                              {"a", cfg::RequiredVector("end point, bind pose, H (m)", 3)},
+                              {"b", cfg::RequiredVector("end point, bind pose, H (m)", 3)},
+                              {"radius", cfg::RequiredDouble("radius (m)", 0.0, 1.0)}}))},
+  });
+}
+
+Eigen::Vector3d vec3(const YAML::Node& n) {
+  return {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()};
+}
+
+}  // namespace
+
+RawMesh loadMakeHumanMesh(const std::string& path) {
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error("human mesh '" + path + "' does not exist");
+  Assimp::Importer imp;
+  const aiScene* scene = imp.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);
+  if (!scene || scene->mNumMeshes == 0)
+    throw std::runtime_error("human mesh '" + path + "': assimp cannot read it (" +
+                             imp.GetErrorString() + ")");
+  RawMesh out;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* m = scene->mMeshes[i];
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      out.positions.push_back(toH(m->mVertices[v]));
+      out.normals.push_back(m->HasNormals() ? Eigen::Vector3f(toH(m->mNormals[v]).normalized())
+                                            : Eigen::Vector3f::UnitZ());
+      out.submesh.push_back(static_cast<std::uint8_t>(std::min(i, 255u)));
+    }
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      if (m->mFaces[f].mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) out.indices.push_back(base + m->mFaces[f].mIndices[k]);
+    }
+  }
+  return out;
+}
+
+Rig fitMakeHumanRig(const RawMesh& raw) {
+  // Centre: put the origin on the floor, midway between the ankles in y, below the pelvis.
+  RawMesh mesh = raw;
+  double z_min = 1e9, z_max = -1e9;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (mesh.submesh[v] != 0) continue;
+    z_min = std::min(z_min, double(mesh.positions[v].z()));
+    z_max = std::max(z_max, double(mesh.positions[v].z()));
+  }
+  const double H = z_max - z_min;
+  // Pelvis position in the raw frame (hip slice centroid) fixes x, y of the origin.
+  const Slice hips = mustSlice("hips", slice(mesh, [&](const Eigen::Vector3d& p) {
+                                 return std::abs(p.z() - z_min - 0.50 * H) < 0.01 * H &&
+                                        std::abs(p.y()) < 0.13 * H;
+                               }));
+  Rig rig;
+  rig.offset = Eigen::Vector3d(-hips.centroid.x(), -hips.centroid.y(), -z_min);
+  for (auto& p : mesh.positions) p += rig.offset.cast<float>();
+  rig.vertices = static_cast<int>(mesh.positions.size());
+  SkeletonModel& m = rig.model;
+  m.height = H;
+  auto J = [&](Joint j) -> Eigen::Vector3d& { return m.bind[idx(j)]; };
+  auto S = [&](Site s) -> Eigen::Vector3d& { return m.sites[static_cast<int>(s)]; };
+  auto band = [&](double z, double tol) {
+    return [=](const Eigen::Vector3d& p) { return std::abs(p.z() - z) < tol; };
+  };
+
+  // Legs: centroids of horizontal slices on each side.
+  for (int side = 0; side < 2; ++side) {
+    const double sg = side == 0 ? 1.0 : -1.0;
+    auto leg = [&](double z, const char* what) {
+      return mustSlice(what, slice(mesh,
+                                   [&](const Eigen::Vector3d& p) {
+                                     return band(z, 0.006 * H)(p) && p.y() * sg > 0 &&
+                                            std::abs(p.y()) < 0.16 * H;
+                                   }))
+          .centroid;
+    };
+    const Eigen::Vector3d thigh = leg(0.45 * H, "thigh");
+    const Eigen::Vector3d knee = leg(0.285 * H, "knee");
+    const Eigen::Vector3d shank = leg(0.075 * H, "lower shank");
+    J(side == 0 ? Joint::kLeftHip : Joint::kRightHip) = {thigh.x(), thigh.y(), 0.51 * H};
+    J(side == 0 ? Joint::kLeftKnee : Joint::kRightKnee) = {knee.x(), knee.y(), 0.285 * H};
+    const Eigen::Vector3d ankle(shank.x(), shank.y(), 0.045 * H);
+    J(side == 0 ? Joint::kLeftAnkle : Joint::kRightAnkle) = ankle;
+    const Slice foot = mustSlice("foot", slice(mesh, [&](const Eigen::Vector3d& p) {
+                                   return p.z() < 0.04 * H && p.y() * sg > 0;
+                                 }));
+    S(side == 0 ? Site::kLeftToe : Site::kRightToe) = {foot.x_max - 0.02 * H, ankle.y(), 0.02 * H};
+  }
+  J(Joint::kPelvis) =
+      0.5 * (J(Joint::kLeftHip) + J(Joint::kRightHip)) + Eigen::Vector3d(0, 0, 0.02 * H);
+  J(Joint::kPelvis).y() = 0;
+
+  // Trunk: spine joints at 30 % of the depth from the back, on the sagittal strip.
+  auto strip = [&](double z, const char* what) {
+    return mustSlice(what, slice(mesh, [&](const Eigen::Vector3d& p) {
+                       return band(z, 0.006 * H)(p) && std::abs(p.y()) < 0.02 * H;
+                     }));
+  };
+  const Slice lumbar = strip(0.60 * H, "waist"), thorax = strip(0.72 * H, "chest");
+  J(Joint::kSpine) = {lumbar.x_min + 0.3 * (lumbar.x_max - lumbar.x_min), 0, 0.60 * H};
+  J(Joint::kChest) = {thorax.x_min + 0.3 * (thorax.x_max - thorax.x_min), 0, 0.72 * H};
+  const Slice neck_base = strip(0.835 * H, "neck"), neck_top = strip(0.865 * H, "upper neck");
+  J(Joint::kNeck) = {0.5 * (neck_base.x_min + neck_base.x_max), 0, 0.835 * H};
+  J(Joint::kHead) = {0.5 * (neck_top.x_min + neck_top.x_max), 0, 0.88 * H};
+  const Slice face =
+      mustSlice("face", slice(mesh, [&](const Eigen::Vector3d& p) {
+                  return p.z() > 0.88 * H && p.z() < 0.96 * H && std::abs(p.y()) < 0.008 * H;
+                }));
+  // Nose tip: the front-most point of the face's midline.
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const Eigen::Vector3d p = mesh.positions[v].cast<double>();
+    if (mesh.submesh[v] == 0 && p.z() > 0.88 * H && p.z() < 0.96 * H &&
+        std::abs(p.y()) < 0.008 * H && p.x() >= face.x_max - 1e-9)
+      S(Site::kNose) = {p.x(), 0, p.z()};
+  }
+  const Slice crown = mustSlice("head top", slice(mesh, band(0.995 * H, 0.006 * H)));
+  S(Site::kHeadTop) = {crown.centroid.x(), 0, H};
+
+  // Arms: shoulder from the lateral extent at shoulder height, the arm axis towards the
+  // fingertip, elbow and wrist at anthropometric fractions, refined by cross-sections.
+  for (int side = 0; side < 2; ++side) {
+    const double sg = side == 0 ? 1.0 : -1.0;
+    Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+    double best = -1;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      const Eigen::Vector3d p = mesh.positions[v].cast<double>();
+      if (mesh.submesh[v] == 0 && p.y() * sg > best) best = p.y() * sg, tip = p;
+    }
+    // Lateral extent on this side at shoulder height.
+    double y_lat = 0;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      const Eigen::Vector3d p = mesh.positions[v].cast<double>();
+      if (mesh.submesh[v] == 0 && band(0.80 * H, 0.01 * H)(p)) y_lat = std::max(y_lat, p.y() * sg);
+    }
+    const Slice cap = slice(mesh, [&](const Eigen::Vector3d& p) {
+      return band(0.80 * H, 0.01 * H)(p) && p.y() * sg > y_lat - 0.03 * H;
+    });
+    const Eigen::Vector3d shoulder(cap.count > 0 ? cap.centroid.x() : 0.0, sg * (y_lat - 0.025 * H),
+                                   0.81 * H);
+    const Eigen::Vector3d u = (tip - shoulder).normalized();
+    const double L = (tip - shoulder).norm();
+    Eigen::Vector3d elbow = shoulder + 0.4227 * L * u, wrist = shoulder + 0.7545 * L * u;
+    elbow = limbCentre(mesh, elbow, u, 0.006 * H, 0.05 * H, sg);
+    wrist = limbCentre(mesh, wrist, u, 0.005 * H, 0.04 * H, sg);
+    const Joint js = side == 0 ? Joint::kLeftShoulder : Joint::kRightShoulder;
+    J(js) = shoulder;
+    J(side == 0 ? Joint::kLeftElbow : Joint::kRightElbow) = elbow;
+    J(side == 0 ? Joint::kLeftWrist : Joint::kRightWrist) = wrist;
+    S(side == 0 ? Site::kLeftHandTip : Site::kRightHandTip) = tip;
+  }
+  computeNeutralRotations(m);
+
+  // Capsules fitted to the vertices of each part (85th percentile of axis distances).
+  std::vector<Eigen::Vector3f> body;
+  std::vector<std::uint32_t> body_idx;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (mesh.submesh[v] == 0) body.push_back(mesh.positions[v]);
+  for (std::size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
+    bool all = true;
+    for (int k = 0; k < 3; ++k) all = all && mesh.indices[f + k] < body.size();
+    if (all)
+      for (int k = 0; k < 3; ++k) body_idx.push_back(mesh.indices[f + k]);
+  }
+  const auto w = skinWeights(body, body_idx, m, kArmRadiusPerHeight * H, kSmoothingIterations);
+  const double q = 0.80;
+  auto fit = [&](HumanPart part, Joint j, std::initializer_list<Joint> bones, Eigen::Vector3d a,
+                 Eigen::Vector3d b) {
+    m.capsules[static_cast<int>(part)] = {j, a, b, fitCapsuleRadius(body, w, bones, a, b, q)};
+  };
+  auto shorten = [&](HumanPart part, double at_a, double at_b) {
+    auto& c = m.capsules[static_cast<int>(part)];
+    const Eigen::Vector3d d = c.b_bind - c.a_bind;
+    const double len = d.norm();
+    const Eigen::Vector3d u = d / len;
+    const double ka = std::min(at_a * c.radius, 0.45 * len),
+                 kb = std::min(at_b * c.radius, 0.45 * len);
+    c.a_bind += ka * u;
+    c.b_bind -= kb * u;
+  };
+  {
+    const Eigen::Vector3d top = S(Site::kHeadTop), hj = J(Joint::kHead);
+    const double cx = 0.5 * (hj.x() + top.x()) + 0.01 * H;
+    fit(HumanPart::kHead, Joint::kHead, {Joint::kHead}, {cx, 0, hj.z()}, {cx, 0, top.z()});
+    shorten(HumanPart::kHead, 0.3, 1.0);
+  }
+  fit(HumanPart::kNeck, Joint::kNeck, {Joint::kNeck}, J(Joint::kNeck), J(Joint::kHead));
+  fit(HumanPart::kTorso, Joint::kSpine, {Joint::kPelvis, Joint::kSpine, Joint::kChest},
+      J(Joint::kPelvis), J(Joint::kNeck));
+  shorten(HumanPart::kTorso, 0.3, 0.8);
+  for (int side = 0; side < 2; ++side) {
+    const bool L = side == 0;
+    const Joint sh = L ? Joint::kLeftShoulder : Joint::kRightShoulder;
+    const Joint el = L ? Joint::kLeftElbow : Joint::kRightElbow;
+    const Joint wr = L ? Joint::kLeftWrist : Joint::kRightWrist;
+    const Joint hp = L ? Joint::kLeftHip : Joint::kRightHip;
+    const Joint kn = L ? Joint::kLeftKnee : Joint::kRightKnee;
+    const Joint an = L ? Joint::kLeftAnkle : Joint::kRightAnkle;
+    fit(L ? HumanPart::kLeftUpperArm : HumanPart::kRightUpperArm, sh, {sh}, J(sh), J(el));
+    fit(L ? HumanPart::kLeftForearm : HumanPart::kRightForearm, el, {el}, J(el), J(wr));
+    const HumanPart hand = L ? HumanPart::kLeftHand : HumanPart::kRightHand;
+    fit(hand, wr, {wr}, J(wr), S(L ? Site::kLeftHandTip : Site::kRightHandTip));
+    shorten(hand, 0.0, 1.0);
+    fit(L ? HumanPart::kLeftThigh : HumanPart::kRightThigh, hp, {hp}, J(hp), J(kn));
+    fit(L ? HumanPart::kLeftShank : HumanPart::kRightShank, kn, {kn}, J(kn), J(an));
+  }
+  return rig;
+}
+
+void writeRig(const Rig& rig, const std::string& path, const std::string& mesh_name) {
+  std::ostringstream o;
+  const auto& m = rig.model;
+  o << "# Rig of the MakeHuman mesh, fitted by `ppsbed human --fit-rig` "
+       "(sim/human/makehuman.cpp).\n"
+    << "# Frame H (x forward, y left, z up, m) after the axis change x_H = z_mesh, y_H = x_mesh,\n"
+    << "# z_H = y_mesh and the offset below; bind pose (A-pose), unscaled.\n";
+  o << "mesh: " << mesh_name << "\n";
+  o << "vertices: " << rig.vertices << "\n";
+  o << "height: " << std::fixed << std::setprecision(4) << m.height << "\n";
+  o << "offset: ";
+  put(o, rig.offset);
+  o << "\njoints:\n";
+  for (int j = 0; j < kNumJoints; ++j) {
+    o << "  " << kJointNames[j] << ": ";
+    put(o, m.bind[j]);
+    o << "\n";
+  }
+  o << "sites:\n";
+  for (int s = 0; s < kNumSites; ++s) {
+    o << "  " << kSiteNames[s] << ": ";
+    put(o, m.sites[s]);
+    o << "\n";
+  }
+  o << "capsules:\n";
+  for (int p = 0; p < core::kNumHumanParts; ++p) {
+    const auto& c = m.capsules[p];
+    o << "  " << core::kHumanPartNames[p] << ": {joint: " << jointName(c.joint) << ", a: ";
+    put(o, c.a_bind);
+    o << ", b: ";
+    put(o, c.b_bind);
+    o << ", radius: " << std::setprecision(4) << c.radius << "}\n";
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write the rig file '" + path + "'");
+    f << o.str();
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Rig readRig(const std::string& path) {
+  const YAML::Node doc = cfg::resolve(*rigSchema(), cfg::loadFile(path), path);
+  Rig rig;
+  rig.offset = vec3(doc["offset"]);
+  rig.vertices = doc["vertices"].as<int>();
+  auto& m = rig.model;
+  m.height = doc["height"].as<double>();
+  for (int j = 0; j < kNumJoints; ++j) {
+    const YAML::Node n = doc["joints"][std::string(kJointNames[j])];
+    if (!n)
+      throw cfg::ConfigError(path + ": key 'joints." + std::string(kJointNames[j]) +
+                             "' is missing");
+    m.bind[j] = vec3(n);
+  }
+  for (const auto& kv : doc["joints"])
+    if (!jointFromName(kv.first.as<std::string>()))
+      throw cfg::ConfigError(path + ": key 'joints." + kv.first.as<std::string>() +
+                             "': unknown joint");
+  for (int s = 0; s < kNumSites; ++s) {
+    const YAML::Node n = doc["sites"][std::string(kSiteNames[s])];
+    if (!n)
+      throw cfg::ConfigError(path + ": key 'sites." + std::string(kSiteNames[s]) + "' is missing");
+    m.sites[s] = vec3(n);
+  }
+  for (int p = 0; p < core::kNumHumanParts; ++p) {
+    const std::string name(core::kHumanPartNames[p]);
+    const YAML::Node n = doc["capsules"][name];
+    if (!n) throw cfg::ConfigError(path + ": key 'capsules." + name + "' is missing");
+    const auto j = jointFromName(n["joint"].as<std::string>());
+    if (!j)
+      throw cfg::ConfigError(path + ": key 'capsules." + name + ".joint': unknown joint '" +
+                             n["joint"].as<std::string>() + "'");
+    m.capsules[p] = {*j, vec3(n["a"]), vec3(n["b"]), n["radius"].as<double>()};
+  }
+  computeNeutralRotations(m);
+  return rig;
+}
+
+std::string defaultRigPath() {
+  return std::string(PPSBED_SOURCE_DIR) + "/models/human/makehuman_rig.yaml";
+}
+
+Mannequin loadMakeHuman(const std::string& mesh_path, const std::string& rig_path, double height) {
+  RawMesh mesh = loadMakeHumanMesh(mesh_path);
+  Rig rig = readRig(rig_path);
+  if (rig.vertices != 0 && rig.vertices != static_cast<int>(mesh.positions.size()))
+    throw std::runtime_error("rig '" + rig_path + "' fits a mesh of " +
+                             std::to_string(rig.vertices) + " vertices, but '" + mesh_path +
+                             "' has " + std::to_string(mesh.positions.size()));
+  const double k = height / rig.model.height;
+  SkeletonModel m = rig.model;
+  for (auto& p : m.bind) p *= k;
+  for (auto& p : m.sites) p *= k;
+  for (auto& c : m.capsules) {
+    c.a_bind *= k;
+    c.b_bind *= k;
+    c.radius *= k;
+  }
+  m.height = height;
+  for (auto& p : mesh.positions) p = ((p.cast<double>() + rig.offset) * k).cast<float>();
+  auto w = skinWeights(mesh.positions, mesh.indices, m, kArmRadiusPerHeight * height,
+                       kSmoothingIterations);
+  auto colors = bodyColors(mesh.positions, w, m);
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (mesh.submesh[v] == 1)  // eyes: white with a dark iris facing forward
+      colors[v] = mesh.normals[v].x() > 0.93f ? Eigen::Vector3f(0.12f, 0.08f, 0.05f)
+                                              : Eigen::Vector3f(0.92f, 0.92f, 0.90f);
+  return Mannequin(ModelKind::kMakeHuman, mesh_path, std::move(m), std::move(mesh.positions),
+                   std::move(mesh.normals), std::move(mesh.indices), std::move(w),
+                   std::move(colors));
+}
+
+}  // namespace ppsbed::sim::human
