@@ -184,14 +184,17 @@ TEST(SgbmMatcher, DeterministicAcrossRunsAndThreadCounts) {
   Rectified r;
   rectifyScene(scene, 0.0, 2 * kDeg, r);
   auto m = st::makeSgbmMatcher({});
-  cv::Mat a, b, c;
+  cv::Mat a, b;
   m->compute(r.left, r.right, a);
   m->compute(r.left, r.right, b);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  // OpenCV splits the 3-way work into a fixed 4 stripes whatever the thread count (for
+  // reproducibility); check that one thread gives the same bytes.
   const int threads = cv::getNumThreads();
+  cv::Mat c;
   cv::setNumThreads(1);
   st::makeSgbmMatcher({})->compute(r.left, r.right, c);
   cv::setNumThreads(threads);
-  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(a, c, cv::NORM_INF), 0.0);
 }
 

@@ -180,6 +180,33 @@ TEST_P(StereoOnRenderedFrames, BlockPersonAtOneMetre) {
   EXPECT_GT(q_h.pixels, 2000);
   EXPECT_LT(q_h.epe_px, textured ? 0.5 : 1.0);
 
+  // The same pair through matcher variants, for the record (printed, not asserted).
+  {
+    struct Variant {
+      const char* name;
+      st::SgbmParams p;
+    };
+    std::vector<Variant> variants(5);
+    variants[0].name = "default (3way, LR check, pad)";
+    variants[1].name = "no explicit LR check";
+    variants[1].p.lr_check_px = 0.0;
+    variants[2].name = "plain cv::StereoSGBM (no LR, no pad)";
+    variants[2].p.lr_check_px = 0.0;
+    variants[2].p.pad_left = false;
+    variants[3].name = "mode sgbm (8 paths)";
+    variants[3].p.mode = "sgbm";
+    variants[4].name = "block 3";
+    variants[4].p.block_size = 3;
+    cv::Mat d;
+    for (const auto& v : variants) {
+      st::makeSgbmMatcher(v.p)->compute(pipe.leftRect(), pipe.rightRect(), d);
+      const auto q = st::evaluateDisparity(d, truth_d, human);
+      std::printf("  %s, %-38s human EPE %.3f px, bad1 %.4f, bad3 %.4f, invalid %.4f\n",
+                  textured ? "textured" : "flat", v.name, q.epe_px, q.bad1_rate, q.bad3_rate,
+                  q.invalid_rate);
+    }
+  }
+
   // Our true disparity against the renderer's (independent code) on the same rectification
   // (alpha = 0, as the renderer's rectifyPair uses).
   st::RectifyParams a0;
