@@ -7,12 +7,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <random>
 #include <vector>
 
 #include "core/control/active_set_qp.hpp"
 #include "core/control/controller.hpp"
 #include "core/control/ipopt_qp.hpp"
+#include "core/control/problem_samples.hpp"
 
 namespace ppsbed::core::control {
 namespace {
@@ -25,38 +25,9 @@ const kinematics::RobotModel& robot() {
 
 // 200 feasible controller problems with `n` joints.
 const std::vector<QpProblem>& problems(int n) {
-  static std::vector<QpProblem> sets[2];
-  std::vector<QpProblem>& set = sets[n == 10 ? 1 : 0];
-  if (!set.empty()) return set;
-  ControllerParams p;
-  p.use_torso = n == 10;
-  p.filter = FilterMode::kNone;
-  ReachingController c(robot(), p);
-  std::mt19937 rng(n);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  std::normal_distribution<double> g(0.0, 1.0);
-  ActiveSetQpSolver check;
-  QpSolution sol;
-  while (set.size() < 200) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(kChainJoints);
-    for (int k = p.use_torso ? 0 : 3; k < kChainJoints; ++k)
-      q[k] = c.lowerLimits()[k] + u01(rng) * (c.upperLimits()[k] - c.lowerLimits()[k]);
-    q[1] = 0.0;
-    c.reset(0.0, q);
-    const Eigen::Vector3d p_RE = c.handPose(q).translation();
-    c.setTarget(0.0, p_RE + 0.05 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
-    PpsReading pps;
-    for (int i = 0; i < kNumSkinParts; ++i) pps.parts[i].part = static_cast<SkinPart>(i);
-    if (u01(rng) < 0.5) {
-      pps.parts[0].a_pps = 0.2 + 0.8 * u01(rng);
-      pps.parts[0].p_RC = p_RE + 0.08 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-      pps.parts[0].n_RC = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-    }
-    c.step(0.02, c.commandedPositions(), pps);
-    if (check.solve(c.lastProblem(), VecN::Zero(n), sol) == QpStatus::kOptimal)
-      set.push_back(c.lastProblem());
-  }
-  return set;
+  static const std::vector<QpProblem> sets[2] = {sampleControllerProblems(robot(), 7, 200, 7),
+                                                 sampleControllerProblems(robot(), 10, 200, 10)};
+  return sets[n == 10 ? 1 : 0];
 }
 
 double percentile(std::vector<double> v, double q) {
