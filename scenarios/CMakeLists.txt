@@ -1,0 +1,13 @@
+# Git revision for summary.json (at configure time).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD
+                OUTPUT_VARIABLE PPSBED_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PPSBED_GIT_REVISION)
+  set(PPSBED_GIT_REVISION unknown)
+endif()
+ppsbed_add_module(scenarios
+  SOURCES scenario.cpp runner.cpp run_log.cpp atomic_file.cpp safety.cpp
+  DEPS ppsbed::control ppsbed::pps ppsbed::keypoints ppsbed::stereo ppsbed::human ppsbed::clearance
+       ppsbed::render ppsbed::world fmt::fmt nlohmann_json::nlohmann_json
+  TESTS scenario_badinput_test.cpp safety_test.cpp
+  LABELS integration)
+target_compile_definitions(ppsbed_scenarios PRIVATE PPSBED_GIT_REVISION="${PPSBED_GIT_REVISION}")

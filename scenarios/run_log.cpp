@@ -1,0 +1,297 @@
+#include "scenarios/run_log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ppsbed::scenarios {
+using core::HumanPart;
+using core::Keypoint;
+using sim::clearance::RobotPart;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void appendNumber(fmt::memory_buffer& b, double x) {
+  // Fixed significant digits: deterministic text for the same doubles.
+  fmt::format_to(std::back_inserter(b), ",{:.7g}", x);
+}
+void appendVec(fmt::memory_buffer& b, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) appendNumber(b, v[i]);
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(idx));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (idx - lo) * (v[hi] - v[lo]);
+}
+
+nlohmann::ordered_json stats(const std::vector<double>& v) {
+  nlohmann::ordered_json j;
+  double sum = 0, mx = 0;
+  for (double x : v) {
+    sum += x;
+    mx = std::max(mx, x);
+  }
+  j["mean"] = v.empty() ? 0.0 : sum / v.size();
+  j["median"] = percentile(v, 0.5);
+  j["p95"] = percentile(v, 0.95);
+  j["max"] = mx;
+  j["samples"] = v.size();
+  return j;
+}
+
+double round9(double x) { return std::round(x * 1e9) / 1e9; }
+}  // namespace
+
+std::vector<HumanPart> humanPartsOfKeypoint(Keypoint k) {
+  switch (k) {
+    case Keypoint::kHead: return {HumanPart::kHead};
+    case Keypoint::kLeftShoulder: return {HumanPart::kLeftUpperArm, HumanPart::kTorso};
+    case Keypoint::kRightShoulder: return {HumanPart::kRightUpperArm, HumanPart::kTorso};
+    case Keypoint::kLeftElbow: return {HumanPart::kLeftUpperArm, HumanPart::kLeftForearm};
+    case Keypoint::kRightElbow: return {HumanPart::kRightUpperArm, HumanPart::kRightForearm};
+    case Keypoint::kLeftHand: return {HumanPart::kLeftHand};
+    case Keypoint::kRightHand: return {HumanPart::kRightHand};
+    case Keypoint::kLeftHip: return {HumanPart::kTorso, HumanPart::kLeftThigh};
+    case Keypoint::kRightHip: return {HumanPart::kTorso, HumanPart::kRightThigh};
+    case Keypoint::kLeftKnee: return {HumanPart::kLeftThigh, HumanPart::kLeftShank};
+    case Keypoint::kRightKnee: return {HumanPart::kRightThigh, HumanPart::kRightShank};
+    case Keypoint::kLeftAnkle: return {HumanPart::kLeftShank};
+    case Keypoint::kRightAnkle: return {HumanPart::kRightShank};
+  }
+  return {};
+}
+
+RunLog::RunLog(const std::string& dir, bool avoidance, double threshold, double control_dt)
+    : timeseries_(dir + "/timeseries.csv"),
+      events_(dir + "/events.csv"),
+      avoidance_(avoidance),
+      threshold_(threshold),
+      control_dt_(control_dt) {
+  min_d_.fill(kInf);
+  min_t_.fill(0.0);
+  onset_m_.fill(-1.0);
+  onset_t_.fill(-1.0);
+  min_margin_.fill(kInf);
+  events_.write("t,kind,detail\n");
+  row_.reserve(1 << 14);
+}
+
+void RunLog::header(const TickRecord& r) {
+  fmt::memory_buffer h;
+  auto col = [&](const std::string& name) { fmt::format_to(std::back_inserter(h), ",{}", name); };
+  fmt::format_to(std::back_inserter(h), "t");
+  const auto& names = *r.joint_names;
+  for (const char* what : {"q", "qdot_cmd", "vel_nominal_lo", "vel_nominal_hi", "vel_adapted_lo", "vel_adapted_hi"})
+    for (const auto& n : names) col(std::string(what) + "_" + n);
+  for (const char* v : {"x_d", "x_t", "x_n"})
+    for (const char* a : {"x", "y", "z"}) col(std::string(v) + "_" + a);
+  col("ee_error");
+  col("ee_error_ref");
+  col("orientation_error");
+  for (int s = 0; s < core::kNumSkinParts; ++s) {
+    const std::string p(core::kSkinPartNames[s]);
+    col("a_pps_" + p);
+    col("active_" + p);
+    for (const char* a : {"x", "y", "z"}) col("P_C_" + p + "_" + a);
+    for (const char* a : {"x", "y", "z"}) col("n_C_" + p + "_" + a);
+    col("cause_" + p);
+  }
+  for (int rp = 0; rp < sim::clearance::kNumRobotParts; ++rp)
+    for (int hp = 0; hp < core::kNumHumanParts; ++hp)
+      col("d_" + std::string(sim::clearance::kRobotPartNames[rp]) + "__" + std::string(core::kHumanPartNames[hp]));
+  for (int k = 0; k < core::kNumKeypoints; ++k)
+    for (const char* a : {"x", "y", "z"}) col("true_" + std::string(core::kKeypointNames[k]) + "_" + a);
+  for (int k = 0; k < core::kNumKeypoints; ++k) {
+    for (const char* a : {"x", "y", "z"}) col("perc_" + std::string(core::kKeypointNames[k]) + "_" + a);
+  }
+  col("obstacles");
+  col("robot_speed");
+  col("iso_sp");
+  for (int hp = 0; hp < core::kNumHumanParts; ++hp) col("iso_margin_" + std::string(core::kHumanPartNames[hp]));
+  col("solver_status");
+  col("solver_iterations");
+  col("control_event");
+  h.push_back('\n');
+  timeseries_.write(std::string_view(h.data(), h.size()));
+  header_written_ = true;
+}
+
+void RunLog::tick(const TickRecord& r) {
+  if (!header_written_) header(r);
+  const core::control::ControlStep& c = *r.control;
+  row_.clear();
+  fmt::format_to(std::back_inserter(row_), "{:.6f}", r.t);
+  const int n = core::control::kChainJoints;
+  // Controlled variables map to chain joints; the others have no velocity (bounds 0).
+  std::array<int, core::control::kChainJoints> var_of;
+  var_of.fill(-1);
+  for (int v = 0; v < c.num_vars; ++v) var_of[c.chain_index[v]] = v;
+  for (int j = 0; j < n; ++j) appendNumber(row_, c.q_cmd[j]);
+  auto perVar = [&](const core::control::VecN& v) {
+    for (int j = 0; j < n; ++j) appendNumber(row_, var_of[j] >= 0 ? v[var_of[j]] : 0.0);
+  };
+  perVar(c.qdot_cmd);
+  perVar(c.vel_nominal_lo);
+  perVar(c.vel_nominal_hi);
+  perVar(c.vel_adapted_lo);
+  perVar(c.vel_adapted_hi);
+  appendVec(row_, r.x_d);
+  appendVec(row_, c.x_t);
+  appendVec(row_, c.x_n);
+  const double ee_ref = (r.x_d - c.x_n).norm();
+  appendNumber(row_, c.position_error);
+  appendNumber(row_, ee_ref);
+  appendNumber(row_, c.orientation_error);
+  for (int s = 0; s < core::kNumSkinParts; ++s) {
+    const core::PpsPartReading& p = r.pps->parts[s];
+    appendNumber(row_, p.a_pps);
+    fmt::format_to(std::back_inserter(row_), ",{}", p.active ? 1 : 0);
+    appendVec(row_, p.p_RC);
+    appendVec(row_, p.n_RC);
+    fmt::format_to(std::back_inserter(row_), ",{}", p.cause >= 0 ? core::kKeypointNames[p.cause] : std::string_view(""));
+    if (p.active) ++active_ticks_[s];
+  }
+  const auto& cl = *r.clearance;
+  for (int i = 0; i < kNumPairs; ++i) {
+    const double d = cl[i].valid ? cl[i].distance : kInf;
+    appendNumber(row_, cl[i].valid ? d : -1.0);
+    if (!cl[i].valid) continue;
+    if (d < min_d_[i]) {
+      min_d_[i] = d;
+      min_t_[i] = r.t;
+    }
+    const bool contact = d < 0.0;
+    if (contact && !in_contact_[i]) {
+      ++contacts_;
+      event(r.t, "contact_start",
+            fmt::format("{}/{} penetration {:.4f} m", sim::clearance::robotPartName(cl[i].robot),
+                        core::kHumanPartNames[static_cast<int>(cl[i].human)], -d));
+    } else if (!contact && in_contact_[i]) {
+      event(r.t, "contact_end",
+            fmt::format("{}/{}", sim::clearance::robotPartName(cl[i].robot),
+                        core::kHumanPartNames[static_cast<int>(cl[i].human)]));
+    }
+    in_contact_[i] = contact;
+  }
+  if (std::any_of(in_contact_.begin(), in_contact_.end(), [](bool b) { return b; })) contact_time_ += control_dt_;
+  for (int k = 0; k < core::kNumKeypoints; ++k) appendVec(row_, r.true_keypoints_R[k]);
+  for (int k = 0; k < core::kNumKeypoints; ++k) {
+    const auto& p = r.perceived->points[k];
+    if (p.valid) appendVec(row_, p.p_R);
+    else row_.append(std::string_view(",,,"));
+  }
+  fmt::format_to(std::back_inserter(row_), ",{}", r.obstacles);
+  appendNumber(row_, r.robot_speed);
+  appendNumber(row_, r.protective_separation_m);
+  for (int hp = 0; hp < core::kNumHumanParts; ++hp) {
+    appendNumber(row_, r.margin_m[hp]);
+    if (r.margin_m[hp] < 0) time_below_sp_[hp] += control_dt_;
+    min_margin_[hp] = std::min(min_margin_[hp], r.margin_m[hp]);
+  }
+  fmt::format_to(std::back_inserter(row_), ",{},{},{}\n", core::control::qpStatusName(c.status), c.iterations,
+                 core::control::controlEventName(c.event));
+  timeseries_.write(std::string_view(row_.data(), row_.size()));
+
+  // Avoidance onset: the first time a keypoint drives a skin part above the threshold, the
+  // true clearance between that body part and that skin part's robot part.
+  for (int s = 0; s < core::kNumSkinParts; ++s) {
+    const core::PpsPartReading& p = r.pps->parts[s];
+    if (!p.active || p.cause < 0 || onset_m_[p.cause] >= 0) continue;
+    const RobotPart rp = s == 0 ? RobotPart::kLeftForearm
+                         : s == 1 ? RobotPart::kLeftHand
+                         : s == 2 ? RobotPart::kRightForearm
+                                  : RobotPart::kRightHand;
+    double d = kInf;
+    for (HumanPart hp : humanPartsOfKeypoint(static_cast<Keypoint>(p.cause)))
+      d = std::min(d, cl[static_cast<int>(rp) * core::kNumHumanParts + static_cast<int>(hp)].distance);
+    onset_m_[p.cause] = d;
+    onset_t_[p.cause] = r.t;
+    event(r.t, "pps_onset", fmt::format("{} drove {} to a_pps {:.3f} at clearance {:.4f} m",
+                                        core::kKeypointNames[p.cause], core::kSkinPartNames[s], p.a_pps, d));
+  }
+  if (c.event != core::control::ControlEvent::kNone) {
+    ++solver_failures_;
+    event(r.t, "control_fallback", fmt::format("{} ({})", core::control::controlEventName(c.event),
+                                              core::control::qpStatusName(c.status)));
+  }
+  ee_error_.push_back(c.position_error);
+  ee_error_ref_.push_back(ee_ref);
+  ee_error_t_.push_back(r.t);
+  ++ticks_;
+}
+
+void RunLog::event(double t, const std::string& kind, const std::string& detail) {
+  std::string d = detail;
+  std::replace(d.begin(), d.end(), ',', ';');
+  events_.write(fmt::format("{:.6f},{},{}\n", t, kind, d));
+  ++events_count_;
+}
+
+double RunLog::minClearance() const {
+  double m = kInf;
+  for (double d : min_d_) m = std::min(m, d);
+  return m;
+}
+
+nlohmann::ordered_json RunLog::finish(double sim_time) {
+  timeseries_.commit();
+  events_.commit();
+  nlohmann::ordered_json s;
+  nlohmann::ordered_json mc, mt;
+  for (int rp = 0; rp < sim::clearance::kNumRobotParts; ++rp)
+    for (int hp = 0; hp < core::kNumHumanParts; ++hp) {
+      const int i = rp * core::kNumHumanParts + hp;
+      if (!std::isfinite(min_d_[i])) continue;
+      const std::string key = std::string(sim::clearance::kRobotPartNames[rp]) + "/" + std::string(core::kHumanPartNames[hp]);
+      mc[key] = round9(min_d_[i]);
+      mt[key] = round9(min_t_[i]);
+    }
+  s["sim_time_s"] = round9(sim_time);
+  s["control_periods"] = ticks_;
+  s["avoidance"] = avoidance_;
+  s["min_clearance_m"] = mc;
+  s["min_clearance_time_s"] = mt;
+  nlohmann::ordered_json onset = nlohmann::ordered_json::object(), onset_t = nlohmann::ordered_json::object();
+  for (int k = 0; k < core::kNumKeypoints; ++k)
+    if (onset_m_[k] >= 0) {
+      onset[std::string(core::kKeypointNames[k])] = round9(onset_m_[k]);
+      onset_t[std::string(core::kKeypointNames[k])] = round9(onset_t_[k]);
+    }
+  s["avoidance_onset_m"] = onset;
+  s["avoidance_onset_time_s"] = onset_t;
+  s["pps_threshold"] = threshold_;
+  nlohmann::ordered_json active;
+  for (int p = 0; p < core::kNumSkinParts; ++p)
+    active[std::string(core::kSkinPartNames[p])] = round9(active_ticks_[p] * control_dt_);
+  s["pps_active_time_s"] = active;
+  s["ee_error_m"] = stats(ee_error_);
+  s["ee_error_ref_m"] = stats(ee_error_ref_);
+  nlohmann::ordered_json perception = nlohmann::ordered_json::object();
+  for (int k = 0; k < core::kNumKeypoints; ++k) {
+    const auto e = perception_errors_.summary(static_cast<Keypoint>(k));
+    if (e.frames_true == 0) continue;
+    perception[std::string(core::kKeypointNames[k])] = {{"median", round9(e.error3d_m.median)},
+                                                         {"p95", round9(e.error3d_m.p95)},
+                                                         {"dropout", round9(e.dropout_rate)},
+                                                         {"frames", e.frames_true},
+                                                         {"median_2d_px", round9(e.error2d_px.median)}};
+  }
+  s["perception_error_m"] = perception;
+  s["contacts"] = {{"count", contacts_}, {"time_s", round9(contact_time_)}};
+  nlohmann::ordered_json below = nlohmann::ordered_json::object(), margin = nlohmann::ordered_json::object();
+  for (int hp = 0; hp < core::kNumHumanParts; ++hp) {
+    below[std::string(core::kHumanPartNames[hp])] = round9(time_below_sp_[hp]);
+    margin[std::string(core::kHumanPartNames[hp])] = std::isfinite(min_margin_[hp]) ? round9(min_margin_[hp]) : 0.0;
+  }
+  s["iso15066"] = {{"time_below_protective_separation_s", below}, {"min_margin_m", margin}};
+  s["control"] = {{"fallbacks", solver_failures_}};
+  s["events"] = events_count_;
+  return s;
+}
+
+}  // namespace ppsbed::scenarios

@@ -1,0 +1,80 @@
+#pragma once
+// What a run records: one timeseries.csv row per control period, events.csv, and the
+// statistics of summary.json. Columns and keys are listed in scenarios/README.md.
+#include <fmt/format.h>
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/control/controller.hpp"
+#include "core/msg/messages.hpp"
+#include "core/perception/stereo/perception_error.hpp"
+#include "scenarios/atomic_file.hpp"
+#include "sim/clearance/clearance_sample.hpp"
+
+namespace ppsbed::scenarios {
+
+inline constexpr int kNumPairs = sim::clearance::kNumRobotParts * core::kNumHumanParts;
+
+// Everything one control period produced, as the runner hands it to the log.
+struct TickRecord {
+  double t = 0.0;
+  const core::control::ControlStep* control = nullptr;
+  const std::vector<std::string>* joint_names = nullptr;  // chain joints (10)
+  Eigen::Vector3d x_d = Eigen::Vector3d::Zero();          // reference before the filter
+  const core::PpsReading* pps = nullptr;
+  const std::vector<sim::clearance::ClearanceSample>* clearance = nullptr;  // kNumPairs
+  std::array<Eigen::Vector3d, core::kNumKeypoints> true_keypoints_R{};
+  const core::Skeleton3D* perceived = nullptr;  // the skeleton behind the obstacles in use
+  int obstacles = 0;                            // obstacles the PPS saw this period
+  double protective_separation_m = 0.0;         // ISO/TS 15066 S_p at this robot speed
+  double robot_speed = 0.0;                     // fastest robot part point (m/s)
+  std::array<double, core::kNumHumanParts> margin_m{};  // min clearance − S_p per human part
+};
+
+class RunLog {
+ public:
+  RunLog(const std::string& dir, bool avoidance, double threshold, double control_dt);
+
+  void tick(const TickRecord& r);
+  void event(double t, const std::string& kind, const std::string& detail);
+  void perception(const core::stereo::PerceptionErrorFrame&) {}
+  core::stereo::PerceptionErrorLog& perceptionErrors() { return perception_errors_; }
+
+  // Finishes the files (renamed into place) and returns the deterministic summary.
+  nlohmann::ordered_json finish(double sim_time);
+  int contacts() const { return contacts_; }
+  double minClearance() const;
+
+ private:
+  void header(const TickRecord& r);
+
+  AtomicFile timeseries_, events_;
+  fmt::memory_buffer row_;
+  bool header_written_ = false;
+  bool avoidance_;
+  double threshold_, control_dt_;
+  std::array<double, kNumPairs> min_d_;
+  std::array<double, kNumPairs> min_t_;
+  std::array<bool, kNumPairs> in_contact_{};
+  int contacts_ = 0;
+  double contact_time_ = 0.0;
+  std::array<double, core::kNumKeypoints> onset_m_;
+  std::array<double, core::kNumKeypoints> onset_t_;
+  std::array<double, core::kNumHumanParts> time_below_sp_{};
+  std::array<double, core::kNumHumanParts> min_margin_;
+  std::vector<double> ee_error_, ee_error_ref_;
+  std::vector<double> ee_error_t_;
+  int solver_failures_ = 0;
+  int ticks_ = 0;
+  int events_count_ = 0;
+  int active_ticks_[core::kNumSkinParts] = {};
+  core::stereo::PerceptionErrorLog perception_errors_;
+};
+
+// The human parts whose true geometry belongs to a keypoint (for the onset clearance).
+std::vector<core::HumanPart> humanPartsOfKeypoint(core::Keypoint k);
+
+}  // namespace ppsbed::scenarios

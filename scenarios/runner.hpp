@@ -1,0 +1,51 @@
+#pragma once
+// The scenario runner: wires the robot world, the human, perception, the PPS, the
+// controller and the clearance probe at their rates (DESIGN.md, "One tick of the world")
+// and writes the run's folder.
+//
+// Each physics step k (t = k·dt) runs, in this order, the stages that are due:
+//   perceive  (every camera period): render → keypoints → stereo → obstacles, or the oracle;
+//             the result is released `latency_s` later in sim time
+//   sense     (every control period): human pose at t, robot link poses from Bullet
+//   predict   : PPS from the released obstacles (held for hold_s without new input)
+//   control   : reaching controller → joint position targets for the position-direct motors
+//   log       : clearances (true geometry), safety margins, one row of timeseries.csv
+//   physics   : one Bullet step
+// Sim time is decoupled from wall time: the outputs are a pure function of the scenario, its
+// seed and the build, byte for byte — except the wall-clock figures, which are kept apart
+// (summary.json "real_time_factor" and "timing", and timing.csv).
+#include <string>
+
+#include "scenarios/scenario.hpp"
+
+namespace ppsbed::scenarios {
+
+struct RunOptions {
+  std::string out_dir;   // the run folder (created; must not exist unless force)
+  bool force = false;    // replace an existing folder's files
+  bool video = false;    // also write video.mp4 (overrides output.video)
+  bool quiet = false;    // no progress line on stderr
+};
+
+// Wall-clock time per stage over the run (s), for the README and closing notes.
+struct StageTimes {
+  double physics = 0, human = 0, render = 0, keypoints = 0, stereo = 0, pps = 0, control = 0,
+         clearance = 0, log = 0, total = 0;
+};
+
+struct RunResult {
+  std::string out_dir;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  double min_clearance_m = 0.0;  // over every robot part × human part pair
+  int contacts = 0;
+  StageTimes stages;
+};
+
+// Runs the scenario and writes config.yaml, timeseries.csv, events.csv, summary.json,
+// timing.csv (and video.mp4). Bad input (folder exists, files missing): std::runtime_error
+// subclasses naming the path; write errors (disk full): std::runtime_error naming the file.
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace ppsbed::scenarios

@@ -1,0 +1,223 @@
+#include "scenarios/scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/control/control_config.hpp"
+#include "core/perception/keypoints/keypoints_config.hpp"
+#include "core/perception/stereo/stereo_config.hpp"
+#include "core/pps/config.hpp"
+#include "sim/human/motion.hpp"
+
+namespace ppsbed::scenarios {
+namespace cfg = core::config;
+using cfg::Bool;
+using cfg::Double;
+using cfg::Int;
+using cfg::Map;
+using cfg::OpenMap;
+using cfg::String;
+using cfg::Vector;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+// A copy of a map schema without some of its fields (the scenario sets them elsewhere).
+cfg::NodePtr without(const cfg::NodePtr& map, std::initializer_list<const char*> drop) {
+  auto copy = std::make_shared<cfg::Node>(*map);
+  std::erase_if(copy->fields, [&](const auto& f) {
+    for (const char* d : drop)
+      if (f.first == d) return true;
+    return false;
+  });
+  return copy;
+}
+
+// The controller's schema, with `avoidance` as the on/off switch the regression relies on
+// and the avoidance gains under `avoidance_params`.
+cfg::NodePtr controlSchema() {
+  auto copy = std::make_shared<cfg::Node>(*core::control::controllerSchema());
+  for (auto& [name, node] : copy->fields)
+    if (name == "avoidance") {
+      name = "avoidance_params";
+      node = std::make_shared<cfg::Node>(*node);
+      node->description = "avoidance gains (V_C, damping, activation threshold)";
+    }
+  copy->fields.insert(copy->fields.begin(),
+                      {"avoidance", Bool(true, "reshape the velocity bounds from the PPS (false: the "
+                                               "same run with the bounds never reshaped)")});
+  return copy;
+}
+
+cfg::NodePtr keypointValenceMap() {
+  return OpenMap(Double(0.0, "valence θ of this keypoint's obstacle", -1.0, 1.0),
+                 "valence per keypoint (head, l_hand, r_hand, l_elbow, ...); unnamed ones are 0");
+}
+}  // namespace
+
+cfg::NodePtr scenarioSchema() {
+  static const cfg::NodePtr schema = Map({
+      {"name", String("scenario", "a short name for logs and the catalogue")},
+      {"description", String("", "what the scenario shows")},
+      {"duration_s", Double(10.0, "simulated time (s)", 0.0, 3600.0)},
+      {"seed", Int(1, "seed of every random stream of the run", 0, 4294967295.0)},
+      {"rates", Map({{"physics_hz", Double(1000.0, "physics step rate (Hz)", 100.0, 10000.0)},
+                     {"control_hz", Double(50.0, "control and PPS rate (Hz); must divide physics_hz", 1.0, 1000.0)},
+                     {"camera_hz", Double(30.0, "camera frame rate (Hz)", 1.0, 240.0)}})},
+      {"robot",
+       Map({{"urdf", String("", "robot URDF (empty: the repository's models/icub/icub_upper_body.urdf)")},
+            {"position", Vector({0.0, 0.0, 0.6}, "X_WR: the root frame's origin in the world (m)", 3)},
+            {"initial_joints_deg", OpenMap(Double(0.0, "joint value (deg)"),
+                                           "start configuration by URDF joint name; unnamed joints at 0 (clamped to limits)")},
+            {"head", Map({{"neck_pitch_deg", Double(0.0, "neck pitch (deg)")},
+                          {"neck_roll_deg", Double(0.0, "neck roll (deg)")},
+                          {"neck_yaw_deg", Double(0.0, "neck yaw (deg)")},
+                          {"eyes_tilt_deg", Double(0.0, "eyes tilt (deg)")},
+                          {"version_deg", Double(0.0, "eye version (deg)")},
+                          {"vergence_deg", Double(0.0, "eye vergence (deg)", 0.0, 50.0)}},
+                         "fixed gaze of the run")}})},
+      {"human", sim::human::humanSchema()},
+      {"perception",
+       Map({{"keypoints", String("blazepose", "blazepose (render → network → stereo), oracle2d (true 2D "
+                                              "keypoints → stereo) or oracle (true 3D keypoints, no rendering)",
+                                 {"blazepose", "oracle2d", "oracle"})},
+            {"latency_s", Double(0.033, "perception latency in sim time (s)", 0.0, 2.0)},
+            {"valence", keypointValenceMap()},
+            {"obstacle_radius_m", Double(0.035, "radius of every obstacle sphere (m)", 0.0, 0.5)},
+            {"hold_s", Double(0.2, "keep the last obstacles this long without new input (s)", 0.0, 10.0)},
+            {"oracle", Map({{"noise_m", Double(0.0, "σ of the Gaussian 3D noise per axis (m)", 0.0, 1.0)},
+                            {"dropout", Double(0.0, "probability that a keypoint is missed in a frame", 0.0, 1.0)}},
+                           "the oracle backend (true 3D keypoints)")},
+            {"pose", without(core::keypoints::keypointsSchema(), {"backend", "latency_s"})},
+            {"stereo", core::stereo::stereoSchema()}})},
+      {"render", Map({{"width", Int(320, "image width (px)", 16, 4096)},
+                      {"height", Int(240, "image height (px)", 16, 4096)},
+                      {"fx", Double(257.34, "focal length (px)", 1.0, 1e5)},
+                      {"fy", Double(257.34, "focal length (px)", 1.0, 1e5)},
+                      {"cx", Double(160.0, "principal point (px)")},
+                      {"cy", Double(120.0, "principal point (px)")},
+                      {"table", Bool(true, "a table between robot and human")},
+                      {"table_height", Double(0.75, "table top height above the floor (m)", 0.1, 2.0)},
+                      {"table_centre", Vector({-0.55, 0.0}, "table centre (x, y) in the world (m)", 2)},
+                      {"table_size", Vector({0.40, 1.0}, "table depth (x) and width (y) (m)", 2)}})},
+      {"pps", core::pps::ppsConfigSchema()},
+      {"control", controlSchema()},
+      {"safety",
+       Map({{"human_speed", Double(1.6, "v_h, human approach speed (m/s; ISO 13855)", 0.0, 10.0)},
+            {"reaction_time", Double(0.1, "T_r, sensing and reaction time (s)", 0.0, 10.0)},
+            {"stopping_time", Double(0.3, "T_s, robot stopping time (s)", 0.0, 10.0)},
+            {"detection_capability", Double(0.040, "d, detection capability (m); C = 8 (d − 0.014)", 0.014, 0.040)},
+            {"sensing_uncertainty", Double(0.035, "Z_d, position uncertainty of the human (m)", 0.0, 1.0)},
+            {"robot_uncertainty", Double(0.010, "Z_r, position uncertainty of the robot (m)", 0.0, 1.0)}},
+           "ISO/TS 15066 speed-and-separation monitoring")},
+      {"output", Map({{"video", Bool(false, "write video.mp4 of the left camera with overlays")}})},
+  });
+  return schema;
+}
+
+YAML::Node section(const Scenario& s, const std::string& dotted_key) {
+  YAML::Node n = s.resolved;
+  std::size_t start = 0;
+  while (start <= dotted_key.size()) {
+    const auto dot = dotted_key.find('.', start);
+    const std::string key = dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    n.reset(n[key]);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return n;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  const cfg::NodePtr schema = scenarioSchema();
+  YAML::Node doc = cfg::loadFile(path);
+  if (!doc.IsDefined() || doc.IsNull()) doc = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& o : overrides) cfg::applyOverride(*schema, doc, o);
+  Scenario s;
+  s.file = path;
+  s.base_dir = std::filesystem::path(path).parent_path().string();
+  if (s.base_dir.empty()) s.base_dir = ".";
+  s.resolved = cfg::resolve(*schema, doc, path);
+  const YAML::Node& r = s.resolved;
+  auto fail = [&](const std::string& key, const std::string& what) {
+    throw cfg::ConfigError(path + ": key '" + key + "': " + what);
+  };
+
+  s.name = r["name"].as<std::string>();
+  s.duration_s = r["duration_s"].as<double>();
+  s.seed = r["seed"].as<std::uint64_t>();
+  const double physics_hz = r["rates"]["physics_hz"].as<double>();
+  const double control_hz = r["rates"]["control_hz"].as<double>();
+  const double camera_hz = r["rates"]["camera_hz"].as<double>();
+  s.physics_dt = 1.0 / physics_hz;
+  const double ratio = physics_hz / control_hz;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9)
+    fail("rates.control_hz", "must divide rates.physics_hz (" + std::to_string(physics_hz) + ")");
+  s.control_every = static_cast<int>(std::round(ratio));
+  s.camera_every = std::max(1, static_cast<int>(std::round(physics_hz / camera_hz)));
+
+  const YAML::Node robot = r["robot"];
+  const std::string urdf = robot["urdf"].as<std::string>();
+  if (urdf.empty()) {
+    s.urdf_path = std::string(PPSBED_SOURCE_DIR) + "/models/icub/icub_upper_body.urdf";
+  } else {
+    std::filesystem::path p(urdf);
+    if (p.is_relative()) p = std::filesystem::path(s.base_dir) / p;
+    if (!std::filesystem::exists(p)) fail("robot.urdf", "file '" + p.string() + "' does not exist");
+    s.urdf_path = p.lexically_normal().string();
+  }
+  const YAML::Node pos = robot["position"];
+  s.X_WR = Eigen::Translation3d(pos[0].as<double>(), pos[1].as<double>(), pos[2].as<double>());
+  for (const auto& kv : robot["initial_joints_deg"])
+    s.initial_joints[kv.first.as<std::string>()] = kv.second.as<double>() * kDeg;
+  const YAML::Node head = robot["head"];
+  int i = 0;
+  for (const char* k : {"neck_pitch_deg", "neck_roll_deg", "neck_yaw_deg", "eyes_tilt_deg", "version_deg", "vergence_deg"})
+    s.head[i++] = head[k].as<double>() * kDeg;
+
+  const YAML::Node perception = r["perception"];
+  const std::string mode = perception["keypoints"].as<std::string>();
+  s.perception = mode == "blazepose" ? PerceptionMode::kBlazePose
+                 : mode == "oracle2d" ? PerceptionMode::kOracle2D
+                                      : PerceptionMode::kOracle;
+  s.latency_s = perception["latency_s"].as<double>();
+  for (const auto& kv : perception["valence"]) {
+    const std::string name = kv.first.as<std::string>();
+    const auto k = core::keypointFromName(name);
+    if (!k) {
+      std::vector<std::string> names(core::kKeypointNames.begin(), core::kKeypointNames.end());
+      std::string msg = "unknown keypoint";
+      if (auto m = cfg::closestMatch(name, names)) msg += " (did you mean '" + *m + "'?)";
+      fail("perception.valence." + name, msg);
+    }
+    s.valence[static_cast<int>(*k)] = kv.second.as<double>();
+  }
+  if (perception["stereo"]["skeleton"]["valence"].size() > 0)
+    fail("perception.stereo.skeleton.valence", "set valences once, under perception.valence");
+  s.obstacle_radius_m = perception["obstacle_radius_m"].as<double>();
+  s.obstacle_hold_s = perception["hold_s"].as<double>();
+  s.oracle_noise_m = perception["oracle"]["noise_m"].as<double>();
+  s.oracle_dropout = perception["oracle"]["dropout"].as<double>();
+
+  // The controller reads its own schema: hand it the section with `avoidance` restored to
+  // the gains it expects.
+  YAML::Node control = YAML::Clone(r["control"]);
+  s.avoidance = control["avoidance"].as<bool>();
+  control["avoidance"] = control["avoidance_params"];
+  control.remove("avoidance_params");
+  s.control = core::control::controllerParamsFromYaml(control, path, "control");
+  if (std::abs(s.control.T_S - s.control_every * s.physics_dt) > 1e-9)
+    fail("control.T_S", "must equal 1 / rates.control_hz (" + std::to_string(s.control_every * s.physics_dt) + " s)");
+
+  const YAML::Node safety = r["safety"];
+  s.safety.human_speed = safety["human_speed"].as<double>();
+  s.safety.reaction_time = safety["reaction_time"].as<double>();
+  s.safety.stopping_time = safety["stopping_time"].as<double>();
+  s.safety.detection_capability = safety["detection_capability"].as<double>();
+  s.safety.sensing_uncertainty = safety["sensing_uncertainty"].as<double>();
+  s.safety.robot_uncertainty = safety["robot_uncertainty"].as<double>();
+  s.video = r["output"]["video"].as<bool>();
+  return s;
+}
+
+}  // namespace ppsbed::scenarios
