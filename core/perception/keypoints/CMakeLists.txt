@@ -2,7 +2,7 @@
 ppsbed_add_module(keypoints
   SOURCES model_files.cpp roi.cpp pose_detector.cpp landmark_net.cpp blazepose.cpp oracle2d.cpp overlay.cpp keypoints_config.cpp image_file.cpp
   DEPS ppsbed::msg ppsbed::config ppsbed::opencv ppsbed::eigen
-  TESTS roi_test.cpp pose_detector_test.cpp oracle2d_test.cpp delay_line_test.cpp
+  TESTS roi_test.cpp pose_detector_test.cpp landmark_net_test.cpp oracle2d_test.cpp delay_line_test.cpp
         keypoints_config_test.cpp keypoints_badinput_test.cpp
   BENCHMARKS keypoints_bench.cpp)
 

@@ -17,7 +17,8 @@ void checkBgrImage(const cv::Mat& image) {
 BlazePose::BlazePose(const BlazePoseParams& params)
     : params_(params),
       detector_(detectorModelPath(poseModelDir(params.model_dir)), params.detector_score_min),
-      landmarks_(landmarkModelPath(poseModelDir(params.model_dir), params.model)) {
+      landmarks_(landmarkModelPath(poseModelDir(params.model_dir), params.model),
+                 params.refine_from_heatmap) {
   if (params.threads < 1) throw std::invalid_argument("blazepose: threads must be >= 1");
   cv::setNumThreads(params.threads);
 }

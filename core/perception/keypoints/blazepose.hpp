@@ -26,6 +26,7 @@ struct BlazePoseParams {
   double detector_score_min = 0.5;
   double pose_presence_min = 0.5;
   double visibility_min = 0.5;
+  bool refine_from_heatmap = true;  // MediaPipe's heatmap refinement of the landmarks
 };
 
 class BlazePose : public Keypoints2DEstimator {

@@ -22,7 +22,9 @@ cfg::NodePtr keypointsSchema() {
              {"pose_presence_min",
               cfg::Double(0.5, "pose flag below which tracking is lost", 0.0, 1.0)},
              {"visibility_min",
-              cfg::Double(0.5, "landmark visibility below which a keypoint is invalid", 0.0, 1.0)}},
+              cfg::Double(0.5, "landmark visibility below which a keypoint is invalid", 0.0, 1.0)},
+             {"refine_from_heatmap",
+              cfg::Bool(true, "refine landmarks from the network's heatmaps (as MediaPipe)")}},
             "BlazePose (detector + landmark network through OpenCV DNN)")},
        {"oracle2d",
         cfg::Map(
@@ -45,6 +47,7 @@ KeypointsConfig keypointsConfigFromNode(const YAML::Node& n) {
   c.blazepose.detector_score_min = b["detector_score_min"].as<double>();
   c.blazepose.pose_presence_min = b["pose_presence_min"].as<double>();
   c.blazepose.visibility_min = b["visibility_min"].as<double>();
+  c.blazepose.refine_from_heatmap = b["refine_from_heatmap"].as<bool>();
   const YAML::Node o = n["oracle2d"];
   c.oracle.noise_px = o["noise_px"].as<double>();
   c.oracle.dropout = o["dropout"].as<double>();

@@ -5,7 +5,8 @@
 //   backend: blazepose | oracle2d        (default blazepose)
 //   latency_s: 0.0                       applied by the runner (DelayLine), both backends
 //   blazepose: {model: lite|full|heavy, model_dir: "", threads: 1,
-//               detector_score_min: 0.5, pose_presence_min: 0.5, visibility_min: 0.5}
+//               detector_score_min: 0.5, pose_presence_min: 0.5, visibility_min: 0.5,
+//               refine_from_heatmap: true}
 //   oracle2d:  {noise_px: 1.0, dropout: 0.0, seed: 1}
 // describe(*keypointsSchema()) prints every key with its default and range.
 #include <yaml-cpp/yaml.h>
