@@ -1,8 +1,10 @@
 // Per-frame cost of the stereo stage at 320 × 240: rectification (cached maps and
 // recomputed), SGBM (default and variants), skeleton3D, and the whole pipeline, on an
-// analytically rendered person stand-in at 1 m before a wall. Medians of 5 repetitions.
+// analytically rendered person stand-in at 1 m before a wall. Medians of 5 repetitions;
+// "CPU" is the process CPU time (all OpenCV threads), "Time" the wall time.
 #include <benchmark/benchmark.h>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/perception/stereo/stereo_pipeline.hpp"
@@ -124,8 +126,11 @@ void BM_Skeleton3D(benchmark::State& state) {
   if (info.measured < 10) state.SkipWithError("too few keypoints measured");
 }
 
+// Arg: OpenCV threads (0 = OpenCV's default).
 void BM_StereoPipeline(benchmark::State& state) {
   const auto& f = fixture();
+  const int threads = cv::getNumThreads();
+  if (state.range(0) > 0) cv::setNumThreads(static_cast<int>(state.range(0)));
   st::StereoPipeline pipe(st::StereoParams{});
   ppsbed::core::Skeleton3D skel;
   ppsbed::core::Obstacles obs;
@@ -139,25 +144,15 @@ void BM_StereoPipeline(benchmark::State& state) {
     if (r.status != st::FrameStatus::kOk) state.SkipWithError("pipeline status not ok");
     benchmark::DoNotOptimize(obs.items.data());
   }
+  cv::setNumThreads(threads);
 }
 
 }  // namespace
 
-BENCHMARK(BM_RectifyRemap)
-    ->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_RectifyRecompute)
-    ->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_Sgbm)
-    ->DenseRange(0, 3)
-    ->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_Skeleton3D)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_StereoPipeline)
-    ->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
+#define PPSBED_STEREO_BENCH(b) \
+  b->Repetitions(5)->ReportAggregatesOnly(true)->MeasureProcessCPUTime()->UseRealTime()
+PPSBED_STEREO_BENCH(BENCHMARK(BM_RectifyRemap)->Unit(benchmark::kMillisecond));
+PPSBED_STEREO_BENCH(BENCHMARK(BM_RectifyRecompute)->Unit(benchmark::kMillisecond));
+PPSBED_STEREO_BENCH(BENCHMARK(BM_Sgbm)->DenseRange(0, 3)->Unit(benchmark::kMillisecond));
+PPSBED_STEREO_BENCH(BENCHMARK(BM_Skeleton3D)->Unit(benchmark::kMicrosecond));
+PPSBED_STEREO_BENCH(BENCHMARK(BM_StereoPipeline)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond));
