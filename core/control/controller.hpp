@@ -26,6 +26,7 @@
 // input or solver failure yields the safe command q̇ = 0, a status and an event in the ControlStep;
 // the controller never emits NaN and never commands a position outside the joint limits.
 //
+// The QP handed to the solver is this cost divided by T_S² (same optimum, H of order one).
 // step() allocates nothing (all state is preallocated), with the default active-set solver.
 #include <Eigen/Geometry>
 #include <memory>
@@ -78,7 +79,7 @@ struct ControlStep {
   bool safe_fallback = false;  // q̇ = 0 was commanded because of the event
   int iterations = 0;
   double solve_time_s = 0.0;  // wall time of the solver call (diagnostic only)
-  double cost = 0.0;
+  double cost = 0.0;          // QP objective at q̇*: the cost above divided by T_S² (m²/s²)
   std::array<Side, kMaxVars> active_box{};
   std::array<Side, kMaxRows> active_rows{};
 };

@@ -159,6 +159,31 @@ TEST_P(Circle, IsTrackedWhenNoOneIsNear) {
 INSTANTIATE_TEST_SUITE_P(Joints, Circle, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Torso10" : "Arm7"; });
 
+// Linearised at the measured configuration of lagging motors (first order, 50 % of the
+// remaining error per period): still converges, and the commands stay inside the limits.
+TEST(Controller, ConvergesWhenLinearisedAtLaggingMeasuredJoints) {
+  ControllerParams p;
+  p.linearize_at_measured = true;
+  ReachingController c(icub(), p);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kChainJoints);
+  q[3] = -0.3;
+  q[4] = 0.5;
+  q[6] = 0.9;
+  c.reset(0.0, q);
+  const Eigen::Vector3d target(-0.3, -0.15, 0.1);
+  c.setTarget(0.0, target);
+  for (int i = 1; i <= 400; ++i) {
+    const ControlStep& s = c.step(0.02 * i, q, noOne());
+    ASSERT_EQ(s.event, ControlEvent::kNone);
+    q += 0.5 * (c.commandedPositions() - q);
+    for (int k = 0; k < kChainJoints; ++k) {
+      ASSERT_GE(c.commandedPositions()[k], c.lowerLimits()[k]);
+      ASSERT_LE(c.commandedPositions()[k], c.upperLimits()[k]);
+    }
+  }
+  EXPECT_LT((c.handPose(q).translation() - target).norm(), 1e-3);
+}
+
 TEST(Controller, BoundsAreNominalWhenNothingIsNear) {
   ControllerParams p;
   p.use_torso = true;
