@@ -215,4 +215,53 @@ std::vector<Eigen::Vector3f> bodyColors(const std::vector<Eigen::Vector3f>& posi
   return c;
 }
 
+void fitBodyCapsules(SkeletonModel& m, const std::vector<Eigen::Vector3f>& body,
+                     const std::vector<VertexInfluences>& w) {
+  using core::HumanPart;
+  const double H = m.height;
+  auto J = [&](Joint j) -> Eigen::Vector3d& { return m.bind[idx(j)]; };
+  auto S = [&](Site s) -> Eigen::Vector3d& { return m.sites[static_cast<int>(s)]; };
+  const double q = 0.80;
+  auto fit = [&](HumanPart part, Joint j, std::initializer_list<Joint> bones, Eigen::Vector3d a,
+                 Eigen::Vector3d b) {
+    m.capsules[static_cast<int>(part)] = {j, a, b, fitCapsuleRadius(body, w, bones, a, b, q)};
+  };
+  auto shorten = [&](HumanPart part, double at_a, double at_b) {
+    auto& c = m.capsules[static_cast<int>(part)];
+    const Eigen::Vector3d d = c.b_bind - c.a_bind;
+    const double len = d.norm();
+    const Eigen::Vector3d u = d / len;
+    const double ka = std::min(at_a * c.radius, 0.45 * len),
+                 kb = std::min(at_b * c.radius, 0.45 * len);
+    c.a_bind += ka * u;
+    c.b_bind -= kb * u;
+  };
+  {
+    const Eigen::Vector3d top = S(Site::kHeadTop), hj = J(Joint::kHead);
+    const double cx = 0.5 * (hj.x() + top.x()) + 0.01 * H;
+    fit(HumanPart::kHead, Joint::kHead, {Joint::kHead}, {cx, 0, hj.z()}, {cx, 0, top.z()});
+    shorten(HumanPart::kHead, 0.3, 1.0);
+  }
+  fit(HumanPart::kNeck, Joint::kNeck, {Joint::kNeck}, J(Joint::kNeck), J(Joint::kHead));
+  fit(HumanPart::kTorso, Joint::kSpine, {Joint::kPelvis, Joint::kSpine, Joint::kChest},
+      J(Joint::kPelvis), J(Joint::kNeck));
+  shorten(HumanPart::kTorso, 0.3, 0.8);
+  for (int side = 0; side < 2; ++side) {
+    const bool L = side == 0;
+    const Joint sh = L ? Joint::kLeftShoulder : Joint::kRightShoulder;
+    const Joint el = L ? Joint::kLeftElbow : Joint::kRightElbow;
+    const Joint wr = L ? Joint::kLeftWrist : Joint::kRightWrist;
+    const Joint hp = L ? Joint::kLeftHip : Joint::kRightHip;
+    const Joint kn = L ? Joint::kLeftKnee : Joint::kRightKnee;
+    const Joint an = L ? Joint::kLeftAnkle : Joint::kRightAnkle;
+    fit(L ? HumanPart::kLeftUpperArm : HumanPart::kRightUpperArm, sh, {sh}, J(sh), J(el));
+    fit(L ? HumanPart::kLeftForearm : HumanPart::kRightForearm, el, {el}, J(el), J(wr));
+    const HumanPart hand = L ? HumanPart::kLeftHand : HumanPart::kRightHand;
+    fit(hand, wr, {wr}, J(wr), S(L ? Site::kLeftHandTip : Site::kRightHandTip));
+    shorten(hand, 0.0, 1.0);
+    fit(L ? HumanPart::kLeftThigh : HumanPart::kRightThigh, hp, {hp}, J(hp), J(kn));
+    fit(L ? HumanPart::kLeftShank : HumanPart::kRightShank, kn, {kn}, J(kn), J(an));
+  }
+}
+
 }  // namespace ppsbed::sim::human

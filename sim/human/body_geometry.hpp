@@ -39,6 +39,14 @@ double fitCapsuleRadius(const std::vector<Eigen::Vector3f>& positions,
                         std::initializer_list<Joint> joints, const Eigen::Vector3d& a,
                         const Eigen::Vector3d& b, double percentile);
 
+// Fits the 13 capsules of `model` (bind pose) to a body mesh and its weights: limbs from
+// joint to joint, hands from the wrist towards the hand tip, head and torso on their
+// vertical axes, each radius the 80th percentile of its bones' vertex distances, ends
+// pulled in by a fraction of the radius where a cap would stick out (head top, hand tip,
+// torso ends). `model.height`, joints and sites must be set.
+void fitBodyCapsules(SkeletonModel& model, const std::vector<Eigen::Vector3f>& positions,
+                     const std::vector<VertexInfluences>& influences);
+
 // Albedo per vertex from its dominant bone: skin, shirt (torso, upper arms), trousers
 // (pelvis, legs), shoes (feet below the ankle), hair (top and back of the head).
 std::vector<Eigen::Vector3f> bodyColors(const std::vector<Eigen::Vector3f>& positions,

@@ -10,6 +10,7 @@
 #include "sim/human/makehuman.hpp"
 #include "sim/human/motion.hpp"
 #include "sim/human/procedural.hpp"
+#include "sim/human/rigged_file.hpp"
 #include "test_util.hpp"
 
 namespace ppsbed::sim::human {
@@ -147,6 +148,22 @@ TEST(BadInput, UnknownJointAngle) {
       messageOf<cfg::ConfigError>([&] { makeMotion(h, sk, "scene.yaml", "", defaultX_WR()); });
   EXPECT_NE(msg.find("human.keyframes.0.joints_deg.l_elbow_flex"), std::string::npos) << msg;
   EXPECT_NE(msg.find("did you mean 'l_elbow_flexion'"), std::string::npos) << msg;
+}
+
+TEST(BadInput, RiggedModelMissingOrWithoutBones) {
+  const std::string map = tempFile("any_map.yaml", "bones: {}\n");
+  const auto msg =
+      messageOf<cfg::ConfigError>([&] { loadRiggedFile("/nonexistent/model.glb", map, 1.7); });
+  EXPECT_NE(msg.find("/nonexistent/model.glb"), std::string::npos) << msg;
+  REQUIRE_MAKEHUMAN();
+  const auto m2 = messageOf<cfg::ConfigError>(
+      [&] { loadRiggedFile("/usr/share/assimp/models/Collada/human.zae", map, 1.7); });
+  EXPECT_NE(m2.find("has no bones"), std::string::npos) << m2;
+  // A scenario with model: file but no bone map.
+  const auto h =
+      resolveHuman("human: {model: file, file: /usr/share/assimp/models/Collada/human.zae}");
+  const auto m3 = messageOf<cfg::ConfigError>([&] { mannequinSpec(h, "scene.yaml", ""); });
+  EXPECT_NE(m3.find("human.bone_map"), std::string::npos) << m3;
 }
 
 TEST(BadInput, MalformedRigFile) {
