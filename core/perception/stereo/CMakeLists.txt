@@ -10,11 +10,13 @@ ppsbed_add_module(stereo
 
 # End-to-end on frames from sim/render (needs EGL): its own binary, label "integration".
 # sim/ is configured after core/, so test for the folder, not the target.
-if(EXISTS ${PROJECT_SOURCE_DIR}/sim/render/CMakeLists.txt AND NOT PPSBED_UNIT_ONLY)
+if(EXISTS ${PROJECT_SOURCE_DIR}/sim/render/CMakeLists.txt
+   AND EXISTS ${PROJECT_SOURCE_DIR}/sim/human/CMakeLists.txt AND NOT PPSBED_UNIT_ONLY)
   add_executable(stereo_integration_tests
-    ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/stereo_render_test.cpp)
+    ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/stereo_render_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/stereo_mannequin_test.cpp)
   target_link_libraries(stereo_integration_tests PRIVATE ppsbed_stereo ppsbed_render
-    ppsbed_kinematics GTest::gtest GTest::gtest_main)
+    ppsbed_human ppsbed_kinematics GTest::gtest GTest::gtest_main)
   gtest_discover_tests(stereo_integration_tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60
