@@ -67,6 +67,13 @@ void Mannequin::setPose(const HumanPose& pose) {
   capsules(model_, state_, capsules_);
 }
 
+void Mannequin::setSkeletonPose(const HumanPose& pose) {
+  pose_ = pose;
+  forwardKinematics(model_, pose_, state_);
+  keypoints(model_, state_, keypoints_);
+  capsules(model_, state_, capsules_);
+}
+
 std::string findMakeHumanMesh() {
   if (const char* env = std::getenv("PPSBED_HUMAN_MESH"); env && *env) {
     if (!std::filesystem::exists(env))

@@ -49,6 +49,9 @@ class Mannequin {
 
   // Poses the body; mesh(), keypoints_W(), capsules_W() and state() follow.
   void setPose(const HumanPose& pose);
+  // Poses the skeleton, keypoints and capsules only: mesh() keeps its last skinning (for
+  // runs that render nothing, where skinning every vertex is wasted work).
+  void setSkeletonPose(const HumanPose& pose);
 
   const SkinnedMesh& mesh() const { return mesh_; }
   const SkeletonModel& skeleton() const { return model_; }
