@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
 #include "core/perception/stereo/disparity.hpp"
 #include "scene_fixtures.hpp"
 
@@ -240,4 +244,49 @@ TEST(MakeObstacles, OnePerValidChosenPartWithItsValence) {
   EXPECT_EQ(obs.items[1].part, Keypoint::kLeftHand);
   EXPECT_EQ(obs.items[1].valence, -0.5);
   EXPECT_EQ(obs.items[1].p_R, Eigen::Vector3d(-0.5, -0.2, 0.1));
+}
+
+// The per-frame skeleton stage (measure, limbs, filter, obstacles) allocates nothing once
+// its outputs are sized.
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (g_counting.load()) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+TEST(SkeletonStage, NoAllocationPerFrame) {
+  Rig s;
+  t::Scene scene;
+  scene.planes.push_back(t::wallAt(1.0));
+  const cv::Mat disp = analyticDisparity(s.rect, scene);
+  Keypoints2D kp;
+  for (int k = 0; k < ppsbed::core::kNumKeypoints; ++k)
+    kp.points[k] = {Eigen::Vector2d(100 + 10 * k, 60 + 8 * k), 1.0, true};
+  st::Skeleton3DParams p;
+  st::SkeletonFilter filter(p);
+  Skeleton3D raw, out;
+  st::MeasureInfo info;
+  std::array<bool, ppsbed::core::kNumKeypoints> corrected;
+  std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+  ppsbed::core::Obstacles obs;
+  obs.items.reserve(ppsbed::core::kNumKeypoints);
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 20; ++i) {
+    kp.t = i / 30.0;
+    st::measureSkeleton(s.rect, disp, kp, p, raw, info);
+    st::applyLimbConstraints(raw.points, p.limbs, corrected);
+    filter.update(raw, out, status);
+    st::makeObstacles(out, p, obs);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(info.measured, ppsbed::core::kNumKeypoints);
+  EXPECT_EQ(obs.items.size(), static_cast<std::size_t>(ppsbed::core::kNumKeypoints));
 }
