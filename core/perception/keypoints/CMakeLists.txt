@@ -16,6 +16,25 @@ if(NOT PPSBED_UNIT_ONLY)
     GTest::gtest GTest::gtest_main)
   gtest_discover_tests(keypoints_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+
+  # The command line: a real photo gives JSON with a person and writes the overlay; an
+  # unreadable image and an unknown model are bad input (exit status 2, message naming it).
+  set(kp_photo /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg)
+  add_test(NAME keypoints_cli_photo
+    COMMAND sh -c "\"$0\" keypoints \"$1\" --out \"$2\" && test -s \"$2\""
+            $<TARGET_FILE:ppsbed> ${kp_photo} ${CMAKE_CURRENT_BINARY_DIR}/grace_hopper_keypoints.png)
+  set_tests_properties(keypoints_cli_photo PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "\"person\": true")
+  add_test(NAME keypoints_cli_badinput_unreadable_image
+    COMMAND sh -c "\"$0\" keypoints /nonexistent/frame.png; test $? -eq 2" $<TARGET_FILE:ppsbed>)
+  add_test(NAME keypoints_cli_badinput_not_an_image
+    COMMAND sh -c "\"$0\" keypoints \"$1\"; test $? -eq 2" $<TARGET_FILE:ppsbed>
+            ${PROJECT_SOURCE_DIR}/models/pose/SHA256SUMS)
+  add_test(NAME keypoints_cli_badinput_unknown_model
+    COMMAND sh -c "\"$0\" keypoints \"$1\" --model medium; test $? -ne 0" $<TARGET_FILE:ppsbed>
+            ${kp_photo})
+  set_tests_properties(keypoints_cli_badinput_unreadable_image keypoints_cli_badinput_not_an_image
+    keypoints_cli_badinput_unknown_model PROPERTIES LABELS integration)
 endif()
 
 # The accuracy test on rendered frames needs sim/render and sim/human's mannequin, which are
