@@ -44,4 +44,10 @@ void eyeCameraPoses(const EyeChains& eyes, const Eigen::VectorXd& q, Eigen::Isom
   X_RCr = r.X_BT;
 }
 
+void robotPoses(const core::kinematics::RobotModel& robot, const EyeChains& eyes,
+                const Eigen::VectorXd& q, RobotPoses& out) {
+  core::kinematics::linkPoses(robot, q, out.X_RL);
+  eyeCameraPoses(eyes, q, out.X_RCl, out.X_RCr);
+}
+
 }  // namespace ppsbed::sim::render

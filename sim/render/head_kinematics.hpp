@@ -6,6 +6,7 @@
 // vergence/2 (icub.md, "Version and vergence"). All angles in rad.
 #include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
 #include "core/kinematics/chain.hpp"
 #include "core/kinematics/robot_model.hpp"
@@ -38,5 +39,15 @@ struct EyeChains {
 // Camera poses X_RCl, X_RCr (OpenCV camera frames in R) at the full configuration q.
 void eyeCameraPoses(const EyeChains& eyes, const Eigen::VectorXd& q, Eigen::Isometry3d& X_RCl,
                     Eigen::Isometry3d& X_RCr);
+
+// Everything the renderer needs from the robot at one configuration.
+struct RobotPoses {
+  std::vector<Eigen::Isometry3d> X_RL;  // every link in R (core::kinematics::linkPoses)
+  Eigen::Isometry3d X_RCl = Eigen::Isometry3d::Identity();  // left camera in R
+  Eigen::Isometry3d X_RCr = Eigen::Isometry3d::Identity();  // right camera in R
+};
+// Fills `out` for the full configuration q (reuses its storage).
+void robotPoses(const core::kinematics::RobotModel& robot, const EyeChains& eyes,
+                const Eigen::VectorXd& q, RobotPoses& out);
 
 }  // namespace ppsbed::sim::render

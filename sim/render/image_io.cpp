@@ -82,6 +82,11 @@ void writeRender(const StereoRender& render, const std::filesystem::path& dir) {
   writeAtomically(dir / "labels_left.png", visualiseLabels(f.labels_left));
   writeAtomically(dir / "labels_left_raw.png", f.labels_left);
   if (!render.depth_right.empty()) writeAtomically(dir / "depth_right.tiff", render.depth_right);
+  cv::Mat top, bottom, overview;
+  cv::hconcat(f.left, f.right, top);
+  cv::hconcat(visualiseDepth(f.depth_left), visualiseLabels(f.labels_left), bottom);
+  cv::vconcat(top, bottom, overview);
+  writeAtomically(dir / "overview.png", overview);
 }
 
 }  // namespace ppsbed::sim::render

@@ -9,6 +9,7 @@
 //   labels_left.png              label codes visualised (one fixed colour per code)
 //   labels_left_raw.png          raw 16-bit label codes (labels.hpp)
 //   depth_right.tiff             raw right depth, when the render has it
+//   overview.png                 left | right over depth | labels, for a quick look
 #include <filesystem>
 #include <opencv2/core.hpp>
 

@@ -115,8 +115,8 @@ TriangleMesh makeSphere(float r, int segments, int rings) {
       const auto a = static_cast<std::uint32_t>(j) * cols + static_cast<std::uint32_t>(i);
       const auto b = a + cols;  // next ring (towards −z)
       // Outward CCW: (a, b, b+1) and (a, b+1, a+1).
-      if (j != 0) m.indices.insert(m.indices.end(), {a, b, b + 1});
-      if (j != rings - 1) m.indices.insert(m.indices.end(), {a, b + 1, a + 1});
+      if (j != rings - 1) m.indices.insert(m.indices.end(), {a, b, b + 1});  // b, b+1 apart
+      if (j != 0) m.indices.insert(m.indices.end(), {a, b + 1, a + 1});      // a, a+1 apart
     }
   }
   return m;

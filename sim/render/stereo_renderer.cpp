@@ -2,6 +2,7 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <opencv2/imgproc.hpp>
@@ -36,6 +37,7 @@ struct DrawItem {
   float inv_tile = 1.0f;
   bool cull = true;  // closed mesh with known winding
   bool visible = true;
+  int layer = 0;  // draw order: 0 robot, 1 objects, 2 environment (near things first)
 };
 
 GLuint compile(GLenum type, const char* src) {
@@ -74,7 +76,8 @@ struct StereoRenderer::Impl {
   std::vector<StaticVertex> static_vertices;
   std::vector<std::uint32_t> static_indices;
   std::vector<DrawItem> items;
-  std::vector<int> object_items;  // object id → item index
+  std::vector<int> object_items;        // object id → item index
+  std::vector<std::size_t> draw_order;  // items sorted by layer (stable)
   bool static_dirty = true;
   std::vector<GLuint> textures;
 
@@ -176,7 +179,8 @@ struct StereoRenderer::Impl {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rgb.cols, rgb.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
                  rgb.data);
     glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    // Bilinear within the nearest mip level: trilinear costs llvmpipe much more for little gain.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -234,6 +238,11 @@ struct StereoRenderer::Impl {
     glDisableVertexAttribArray(3);
     glDisableVertexAttribArray(4);
     glBindVertexArray(0);
+    // Near things first so the depth test rejects most of the room's fragments before shading.
+    draw_order.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) draw_order[i] = i;
+    std::stable_sort(draw_order.begin(), draw_order.end(),
+                     [&](std::size_t a, std::size_t b) { return items[a].layer < items[b].layer; });
     static_dirty = false;
     checkGl("static geometry upload");
   }
@@ -373,6 +382,7 @@ StereoRenderer::StereoRenderer(const RenderParams& params, const EnvironmentPara
     it.label = piece.label;
     it.texture = texture_index[piece.texture];
     it.inv_tile = 1.0f / piece.tile_m;
+    it.layer = 2;
     m.items.push_back(it);
   }
 
@@ -440,6 +450,7 @@ int StereoRenderer::addObject(const TriangleMesh& mesh, std::uint16_t label,
   it.label = label;
   it.rgb = rgb;
   it.X_WM = X_WM.cast<float>();
+  it.layer = 1;
   impl_->items.push_back(it);
   impl_->object_items.push_back(static_cast<int>(impl_->items.size()) - 1);
   return static_cast<int>(impl_->object_items.size()) - 1;
@@ -500,6 +511,7 @@ void StereoRenderer::render(const SceneState& scene, StereoRender& out) {
   std::size_t triangles = 0;
   const Eigen::Isometry3d X_RC[2] = {scene.X_RCl, scene.X_RCr};
   for (int eye = 0; eye < 2; ++eye) {
+    triangles = 0;
     const Eigen::Isometry3d X_WC = scene.X_WR * X_RC[eye];
     const Eigen::Matrix4f clip_from_W = clip_from_C * X_WC.inverse().cast<float>().matrix();
     glBindFramebuffer(GL_FRAMEBUFFER, m.fbo[eye]);
@@ -511,13 +523,31 @@ void StereoRenderer::render(const SceneState& scene, StereoRender& out) {
     glClearBufferfv(GL_DEPTH, 0, &clear_depth);
     glUniform3fv(m.u_eye_W, 1, X_WC.translation().cast<float>().eval().data());
 
+    if (draw_human) {
+      if (params_.cull_human_back_faces) {
+        glEnable(GL_CULL_FACE);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
+      glBindVertexArray(m.human_vao);
+      const Eigen::Matrix4f I = Eigen::Matrix4f::Identity();
+      const Eigen::Matrix3f I3 = Eigen::Matrix3f::Identity();
+      glUniformMatrix4fv(m.u_clip_from_model, 1, GL_FALSE, clip_from_W.data());
+      glUniformMatrix4fv(m.u_world_from_model, 1, GL_FALSE, I.data());
+      glUniformMatrix3fv(m.u_normal_matrix, 1, GL_FALSE, I3.data());
+      glUniform1i(m.u_per_vertex, 1);
+      glUniform1ui(m.u_label, kLabelHumanBase);
+      glUniform1i(m.u_textured, 0);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.human_indices), GL_UNSIGNED_INT, nullptr);
+      triangles += m.human_indices / 3;
+    }
     glBindVertexArray(m.static_vao);
     glUniform1i(m.u_per_vertex, 0);
     bool culling = false;
     glDisable(GL_CULL_FACE);
     int bound_texture = -2;
-    triangles = 0;
-    for (const DrawItem& it : m.items) {
+    for (std::size_t index : m.draw_order) {
+      const DrawItem& it = m.items[index];
       if (!it.visible || it.index_count == 0) continue;
       Eigen::Affine3f X_WM;
       if (it.link >= 0) {
@@ -552,20 +582,6 @@ void StereoRenderer::render(const SceneState& scene, StereoRender& out) {
                                reinterpret_cast<void*>(it.first_index * sizeof(std::uint32_t)),
                                it.base_vertex);
       triangles += static_cast<std::size_t>(it.index_count) / 3;
-    }
-    if (draw_human) {
-      glDisable(GL_CULL_FACE);
-      glBindVertexArray(m.human_vao);
-      const Eigen::Matrix4f I = Eigen::Matrix4f::Identity();
-      const Eigen::Matrix3f I3 = Eigen::Matrix3f::Identity();
-      glUniformMatrix4fv(m.u_clip_from_model, 1, GL_FALSE, clip_from_W.data());
-      glUniformMatrix4fv(m.u_world_from_model, 1, GL_FALSE, I.data());
-      glUniformMatrix3fv(m.u_normal_matrix, 1, GL_FALSE, I3.data());
-      glUniform1i(m.u_per_vertex, 1);
-      glUniform1ui(m.u_label, kLabelHumanBase);
-      glUniform1i(m.u_textured, 0);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.human_indices), GL_UNSIGNED_INT, nullptr);
-      triangles += m.human_indices / 3;
     }
     glBindVertexArray(0);
     // Binding the next framebuffer lets llvmpipe rasterise this eye while the next is set up.

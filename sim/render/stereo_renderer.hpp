@@ -61,6 +61,10 @@ struct RenderParams {
   bool read_right_depth = true;    // StereoRender::depth_right (ground truth)
   bool read_right_labels = false;  // StereoRender::labels_right
   int texture_size = 512;          // texels per environment texture tile
+  // The human mesh is closed with outward counter-clockwise triangles (MakeHuman, the
+  // procedural body): culling its back faces halves llvmpipe's triangle setup. Turn off for
+  // a mesh with open parts or mixed winding.
+  bool cull_human_back_faces = true;
 };
 
 // The human's mesh for one frame, in W: per-vertex positions (m), unit normals, linear RGB
