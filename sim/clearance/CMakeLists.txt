@@ -5,5 +5,5 @@ endif()
 ppsbed_add_module(clearance
   SOURCES clearance.cpp
   DEPS ${clearance_deps}
-  TESTS clearance_test.cpp robot_clearance_test.cpp
+  TESTS clearance_test.cpp robot_clearance_test.cpp no_allocation_test.cpp
   BENCHMARKS clearance_bench.cpp)

@@ -1,6 +1,7 @@
-// Per control period: skinning + collider update + clearance queries for the default
-// mannequin (MakeHuman, 15.6k vertices) and the iCub upper body (URDF collision shapes);
-// and the clearance queries alone as the number of robot shapes grows.
+// Per control period: motion + skinning + collider update + clearance queries for the
+// default mannequin (MakeHuman, 15.6k vertices) and the iCub upper body (URDF collision
+// shapes); and the clearance queries alone as the number of robot shapes grows.
+// (Skinning alone: tests/bench/human_bench.cpp.)
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -40,20 +41,6 @@ Fixture& fixture() {
   static Fixture f;
   return f;
 }
-
-void BM_Skinning(benchmark::State& state) {
-  auto& f = fixture();
-  sim::human::Mannequin m = state.range(0) == 0 ? sim::human::Mannequin::load({})
-                                                : sim::human::Mannequin::procedural(1.75);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    m.setPose(f.poses[i++ % f.poses.size()]);
-    benchmark::DoNotOptimize(m.mesh().positions.data());
-  }
-  state.SetLabel(state.range(0) == 0 ? "makehuman" : "procedural");
-  state.counters["vertices"] = static_cast<double>(m.mesh().positions.size());
-}
-BENCHMARK(BM_Skinning)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_ClearanceQueries(benchmark::State& state) {
   auto& f = fixture();
