@@ -50,7 +50,7 @@ TEST_P(Reaching, ConvergesFromRandomStartsWithinBoundedTime) {
   const double side = p.arm == Arm::kLeft ? -1.0 : 1.0;
   const Eigen::Vector3d centre(-0.3, side * 0.15, 0.1);
   const PpsReading pps = noOne();
-  for (int trial = 0; trial < 20; ++trial) {
+  for (int trial = 0; trial < (testing::kSanitized ? 6 : 20); ++trial) {
     // Random starts with the hand in front of the body (x_R < −0.05 m). From the few
     // uniform starts with the hand raised behind the head (≈ 1 %) the linearised
     // controller can stall against the joint limits (README.md).
@@ -302,9 +302,10 @@ TEST(Controller, JointLimitsAreNeverCrossedInRandomSteps) {
     std::uniform_real_distribution<double> u01(0.0, 1.0), wide(-1.0, 1.0);
     double t = 0.0;
     c.reset(t, testing::randomConfiguration(c, rng, p.use_torso));
-    for (int i = 0; i < 5000; ++i) {
+    // 2 × 5,000 = 10,000 steps (2 × 500 under sanitizers).
+    for (int i = 0; i < (testing::kSanitized ? 500 : 5000); ++i) {
       if (i % 50 == 0) c.setTarget(t, Eigen::Vector3d(wide(rng), wide(rng), wide(rng)));
-      if (i % 1000 == 999) c.reset(t, testing::randomConfiguration(c, rng, p.use_torso));
+      if (i % 250 == 249) c.reset(t, testing::randomConfiguration(c, rng, p.use_torso));
       PpsReading pps = noOne();
       for (int k = 0; k < 2; ++k) {
         auto& r = pps.parts[k];

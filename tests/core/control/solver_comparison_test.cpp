@@ -15,11 +15,7 @@ namespace ppsbed::core::control {
 namespace {
 
 int numProblems() {
-#if defined(__SANITIZE_ADDRESS__) || defined(PPSBED_SANITIZE)
-  int n = 300;  // ASan/UBSan build: Ipopt is slow there
-#else
-  int n = 10000;
-#endif
+  int n = testing::kSanitized ? 300 : 10000;  // Ipopt is slow under ASan
   if (const char* e = std::getenv("PPSBED_CONTROL_PROBLEMS")) n = std::atoi(e);
   return n;
 }

@@ -8,6 +8,13 @@
 
 namespace ppsbed::core::control::testing {
 
+// Sanitizer builds run fewer random trials (the full counts run in the normal build).
+#if defined(__SANITIZE_ADDRESS__) || defined(PPSBED_SANITIZE)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 inline const kinematics::RobotModel& icub() {
   static const kinematics::RobotModel robot =
       kinematics::loadUrdfFile(PPSBED_SOURCE_DIR "/models/icub/icub_upper_body.urdf");
