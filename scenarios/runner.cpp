@@ -159,9 +159,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     renderer = std::make_unique<sim::render::StereoRenderer>(rp, env, &robot);
   }
   if (s.perception != PerceptionMode::kOracle) {
-    core::keypoints::KeypointsConfig kc = core::keypoints::keypointsConfigFromNode(section(s, "perception.pose"));
-    kc.backend = s.perception == PerceptionMode::kBlazePose ? "blazepose" : "oracle2d";
-    kc.latency_s = 0.0;  // the runner applies the latency to the whole perception result
+    // perception.keypoints picks the backend; the runner applies the latency to the whole
+    // perception result, so the keypoint stage itself has none.
+    YAML::Node pose_node = YAML::Clone(section(s, "perception.pose"));
+    pose_node["backend"] = s.perception == PerceptionMode::kBlazePose ? "blazepose" : "oracle2d";
+    pose_node["latency_s"] = 0.0;
+    core::keypoints::KeypointsConfig kc = core::keypoints::keypointsConfigFromNode(pose_node);
     kc.oracle.seed = s.seed * 7919 + 1;
     estimator = core::keypoints::makeKeypointsEstimator(kc);
     stereo = std::make_unique<core::stereo::StereoPipeline>(stereo_params);
@@ -204,11 +207,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   int progress_next = 1;
   double frame_render = 0, frame_keypoints = 0, frame_stereo = 0;
 
-  auto poseHuman = [&](double t) {
+  auto poseHuman = [&](double t, bool skin) {
     Timed timed{times.human};
     sim::human::MotionStatus ms;
     motion->poseAt(t, pose, &ms);
-    mannequin.setPose(pose);
+    if (skin) mannequin.setPose(pose);
+    else mannequin.setSkeletonPose(pose);
     for (int k = 0; k < core::kNumKeypoints; ++k) true_R[k] = X_RW * mannequin.keypoints_W()[k];
   };
   auto readRobot = [&] {
@@ -221,7 +225,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     const bool camera_due = k % s.camera_every == 0;
     const bool control_due = k % s.control_every == 0;
     if (camera_due || control_due) {
-      poseHuman(t);
+      poseHuman(t, camera && camera_due);
       readRobot();
     }
     // perceive

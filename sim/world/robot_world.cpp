@@ -261,7 +261,10 @@ void RobotWorld::setPositionTargets(const Eigen::VectorXd& q_target) {
   if (q_target.size() != model_.numPositions() || !q_target.allFinite())
     throw std::invalid_argument("RobotWorld::setPositionTargets: expected " +
                                 std::to_string(model_.numPositions()) + " finite joint values");
-  impl_->target = q_target;
+  for (int k = 0; k < q_target.size(); ++k) {
+    const kin::Joint& j = model_.joints[model_.movable[k]];
+    impl_->target[k] = std::clamp(q_target[k], j.lower, j.upper);
+  }
 }
 
 void RobotWorld::step() {
