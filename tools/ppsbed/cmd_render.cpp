@@ -1,20 +1,35 @@
-// ppsbed render [SCENARIO.yaml --at T] --out DIR: renders one stereo frame from the iCub's
+// ppsbed render SCENARIO.yaml --at T --out DIR: renders one stereo frame from the iCub's
 // eyes and writes left.png, right.png, depth_left.png (visualised), depth_left.tiff (raw,
-// m), depth_left_mm.png, labels_left.png (visualised), labels_left_raw.png (codes) and
-// depth_right.tiff. `--robot-only` renders the robot in its room at the joint values given
-// on the command line, without a scenario (and without a human).
+// m), depth_left_mm.png, labels_left.png (visualised), labels_left_raw.png (codes),
+// depth_right.tiff, overview.png and keypoints.json (the human's true keypoints projected
+// into both images, with visibility). The human is posed by the scenario's motion at T; the
+// robot stands at the scenario's initial joints and head angles (its controlled motion up
+// to T is what `ppsbed run` simulates).
+// `--robot-only` renders the robot in its room at joint values given on the command line,
+// without a scenario and without a human.
 #ifdef PPSBED_HAVE_RENDER
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
 #include "core/kinematics/robot_model.hpp"
+#include "sim/render/ground_truth.hpp"
 #include "sim/render/head_kinematics.hpp"
 #include "sim/render/image_io.hpp"
 #include "sim/render/stereo_renderer.hpp"
 #include "tools/ppsbed/command.hpp"
+#ifdef PPSBED_HAVE_SCENARIOS
+#include "scenarios/scenario.hpp"
+#include "sim/human/motion.hpp"
+#endif
 
 namespace {
 
@@ -33,9 +48,119 @@ struct Options {
   std::vector<std::string> joints;  // NAME=DEG
   bool no_room = false;
   std::string platform = "auto";
+  std::vector<std::string> sets;  // scenario overrides a.b=value
 };
 
 constexpr double kDeg = M_PI / 180.0;
+
+void writeKeypoints(const render::StereoRender& frame, const Eigen::Isometry3d& X_RW,
+                    const std::array<Eigen::Vector3d, ppsbed::core::kNumKeypoints>& p_W,
+                    const std::string& dir) {
+  std::vector<Eigen::Vector3d> p_R;
+  for (const auto& p : p_W) p_R.push_back(X_RW * p);
+  const auto& f = frame.frame;
+  const auto left = render::projectPoints(p_R, f.X_RCl, f.intrinsics, f.depth_left);
+  const auto right = render::projectPoints(p_R, f.X_RCr, f.intrinsics, frame.depth_right);
+  nlohmann::ordered_json j;
+  j["t"] = f.t;
+  j["frame"] = "keypoints p_R in the robot root frame (m); uv in pixels (u right, v down)";
+  for (int k = 0; k < ppsbed::core::kNumKeypoints; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    nlohmann::ordered_json e;
+    e["p_R"] = {p_R[i].x(), p_R[i].y(), p_R[i].z()};
+    for (const auto& [name, pp] : {std::pair{"left", left[i]}, std::pair{"right", right[i]}}) {
+      e[name] = {{"uv", {pp.uv_px.x(), pp.uv_px.y()}},
+                 {"z", pp.z},
+                 {"in_image", pp.in_image},
+                 {"visible", pp.visible}};
+    }
+    j["keypoints"][std::string(ppsbed::core::kKeypointNames[i])] = e;
+  }
+  const std::string path = dir + "/keypoints.json", tmp = dir + "/.tmp-keypoints.json";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+void report(const render::StereoRenderer& renderer, const ppsbed::core::CameraIntrinsics& k,
+            const std::string& out) {
+  std::cout << "rendered " << k.width << "x" << k.height << " stereo pair ("
+            << renderer.lastTriangleCount() << " triangles per eye) with "
+            << renderer.context().glRenderer() << " via EGL " << renderer.context().platformName()
+            << " into " << out << "\n";
+}
+
+void runScenario(const Options& o) {
+#ifdef PPSBED_HAVE_SCENARIOS
+  namespace sc = ppsbed::scenarios;
+  namespace hu = ppsbed::sim::human;
+  const sc::Scenario s = sc::loadScenario(o.scenario, o.sets);
+  if (!(o.at >= 0.0 && o.at <= s.duration_s)) {
+    throw ppsbed::cli::UsageError("render: --at " + std::to_string(o.at) +
+                                  " is outside the scenario '" + s.file + "' (0 to " +
+                                  std::to_string(s.duration_s) + " s)");
+  }
+  const kin::RobotModel robot = kin::loadUrdfFile(s.urdf_path);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.numPositions());
+  for (int i = 0; i < robot.numPositions(); ++i) {
+    const kin::Joint& j =
+        robot.joints[static_cast<std::size_t>(robot.movable[static_cast<std::size_t>(i)])];
+    q[i] = std::clamp(0.0, j.lower, j.upper);
+  }
+  for (const auto& [name, value] : s.initial_joints) {
+    const kin::Joint& j = robot.joints[static_cast<std::size_t>(robot.jointIndex(name))];
+    if (j.movable_index >= 0) q[j.movable_index] = std::clamp(value, j.lower, j.upper);
+  }
+  render::HeadAngles head{s.head[0], s.head[1], s.head[2], s.head[3], s.head[4], s.head[5]};
+  render::setHeadJoints(robot, head, q);
+
+  const YAML::Node human_node = sc::section(s, "human");
+  hu::Mannequin mannequin = hu::Mannequin::load(hu::mannequinSpec(human_node, s.file, s.base_dir));
+  const auto motion = hu::makeMotion(human_node, mannequin.skeleton(), s.file, s.base_dir, s.X_WR);
+  hu::HumanPose pose;
+  motion->poseAt(o.at, pose);
+  mannequin.setPose(pose);
+
+  const YAML::Node rn = sc::section(s, "render");
+  render::RenderParams params;
+  params.intrinsics.width = rn["width"].as<int>();
+  params.intrinsics.height = rn["height"].as<int>();
+  params.intrinsics.fx = rn["fx"].as<double>();
+  params.intrinsics.fy = rn["fy"].as<double>();
+  params.intrinsics.cx = rn["cx"].as<double>();
+  params.intrinsics.cy = rn["cy"].as<double>();
+  params.platform = render::platformFromName(o.platform);
+  render::EnvironmentParams room;
+  room.enabled = !o.no_room;
+  room.table = rn["table"].as<bool>();
+  room.table_height = rn["table_height"].as<double>();
+  room.table_centre_xy = {rn["table_centre"][0].as<double>(), rn["table_centre"][1].as<double>()};
+  room.table_size_xy = {rn["table_size"][0].as<double>(), rn["table_size"][1].as<double>()};
+  render::StereoRenderer renderer(params, room, &robot);
+  const render::EyeChains eyes(robot);
+  render::RobotPoses poses;
+  render::robotPoses(robot, eyes, q, poses);
+  const render::HumanMeshView view = render::humanMeshView(mannequin.mesh());
+  render::SceneState scene;
+  scene.t = o.at;
+  scene.X_WR = s.X_WR;
+  scene.X_RL = poses.X_RL;
+  scene.X_RCl = poses.X_RCl;
+  scene.X_RCr = poses.X_RCr;
+  scene.human = &view;
+  const render::StereoRender frame = renderer.render(scene);
+  render::writeRender(frame, o.out);
+  writeKeypoints(frame, s.X_WR.inverse(), mannequin.keypoints_W(), o.out);
+  report(renderer, params.intrinsics, o.out);
+#else
+  throw ppsbed::cli::UsageError(
+      "render: '" + o.scenario +
+      "': this build has no scenario loader (scenarios/); use --robot-only");
+#endif
+}
 
 void run(const Options& o) {
   if (o.out.empty()) throw ppsbed::cli::UsageError("render: --out DIR is required");
@@ -43,9 +168,8 @@ void run(const Options& o) {
     if (o.scenario.empty()) {
       throw ppsbed::cli::UsageError("render: give SCENARIO.yaml --at T, or --robot-only");
     }
-    throw ppsbed::cli::UsageError("render: '" + o.scenario +
-                                  "': the scenario loader (scenarios/) is not part of this "
-                                  "build yet; use --robot-only");
+    runScenario(o);
+    return;
   }
   const kin::RobotModel robot = kin::loadUrdfFile(o.urdf);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.numPositions());
@@ -102,16 +226,14 @@ void run(const Options& o) {
   scene.X_RCr = poses.X_RCr;
   const render::StereoRender frame = renderer.render(scene);
   render::writeRender(frame, o.out);
-  std::cout << "rendered " << o.k.width << "x" << o.k.height << " stereo pair ("
-            << renderer.lastTriangleCount() << " triangles per eye) with "
-            << renderer.context().glRenderer() << " via EGL " << renderer.context().platformName()
-            << " into " << o.out << "\n";
+  report(renderer, o.k, o.out);
 }
 
 void setup(CLI::App& app) {
   auto o = std::make_shared<Options>();
   app.add_option("scenario", o->scenario, "scenario file (YAML)");
   app.add_option("--at", o->at, "sim time of the frame (s)")->capture_default_str();
+  app.add_option("--set", o->sets, "override a scenario key: a.b=value (repeatable)")->take_all();
   app.add_option("--out", o->out, "output folder")->required();
   app.add_flag("--robot-only", o->robot_only,
                "no scenario: the robot in its room at the given joints");
