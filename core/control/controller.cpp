@@ -277,6 +277,8 @@ const ControlStep& ReachingController::step(double t, const Eigen::VectorXd& q_m
   out_.safe_fallback = false;
   out_.num_control_points = 0;
   out_.avoidance_limited = false;
+  out_.avoidance_conflict = false;
+  out_.avoidance_relaxed = false;
   out_.iterations = 0;
   out_.solve_time_s = 0.0;
   out_.s[0].setZero(n_);
@@ -372,7 +374,14 @@ const ControlStep& ReachingController::step(double t, const Eigen::VectorXd& q_m
     if (a > b) {  // q̄ outside its limits (measured q): head back as fast as allowed
       a = b = (lo_p > out_.vel_nominal_hi[j]) ? out_.vel_nominal_hi[j] : out_.vel_nominal_lo[j];
     }
-    const double alo = out_.vel_adapted_lo[j], ahi = out_.vel_adapted_hi[j];
+    double alo = out_.vel_adapted_lo[j], ahi = out_.vel_adapted_hi[j];
+    if (alo > ahi) {
+      // Two control points push this joint in opposite directions (the same threat seen by
+      // the hand and the forearm): let the joint move anywhere between the two demands, and
+      // the task decide, rather than make the problem infeasible and freeze the arm.
+      std::swap(alo, ahi);
+      out_.avoidance_conflict = true;
+    }
     if (alo > b || ahi < a) out_.avoidance_limited = true;
     qp_.lb[j] = std::clamp(alo, a, b);
     qp_.ub[j] = std::clamp(ahi, a, b);
@@ -395,7 +404,21 @@ const ControlStep& ReachingController::step(double t, const Eigen::VectorXd& q_m
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const QpStatus st = solver_->solve(qp_, x0_, sol_);
+  QpStatus st = solver_->solve(qp_, x0_, sol_);
+  if (st == QpStatus::kInfeasible && out_.num_control_points > 0) {
+    // Avoidance bounds that force a joint to move (a bound excluding q̇ = 0) can conflict
+    // with the shoulder cable rows. Keep every restriction but the forcing: with q̇ = 0 in
+    // every interval the problem is feasible again, and the arm still may not move towards
+    // the threat.
+    for (int j = 0; j < n_; ++j) {
+      qp_.lb[j] = std::min(qp_.lb[j], 0.0);
+      qp_.ub[j] = std::max(qp_.ub[j], 0.0);
+    }
+    out_.box_lo = qp_.lb;
+    out_.box_hi = qp_.ub;
+    out_.avoidance_relaxed = true;
+    st = solver_->solve(qp_, x0_, sol_);
+  }
   out_.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out_.iterations = sol_.iterations;
   out_.status = st;

@@ -67,6 +67,8 @@ struct ControlStep {
   int num_control_points = 0;           // readings acting this step
   core::SkinPart control_point_part[kMaxControlPoints]{};
   bool avoidance_limited = false;                 // an avoidance bound was cut by a joint limit
+  bool avoidance_conflict = false;   // two control points pushed a joint in opposite directions
+  bool avoidance_relaxed = false;    // forcing bounds were relaxed to keep the QP feasible
   Eigen::Vector3d x_d = Eigen::Vector3d::Zero();  // reference (root, m)
   Eigen::Vector3d x_t = Eigen::Vector3d::Zero();  // after the min-jerk filter
   Eigen::Vector3d x_n = Eigen::Vector3d::Zero();  // current hand position (at q_lin)

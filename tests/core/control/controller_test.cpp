@@ -357,7 +357,7 @@ TEST(Controller, NonFiniteInputGivesZeroVelocityAndAnEvent) {
   EXPECT_EQ(s3.event, ControlEvent::kNone);
 }
 
-TEST(Controller, ConflictingThreatsAreAnInfeasibleSolveWithSafeFallback) {
+TEST(Controller, ConflictingThreatsLeaveTheJointBetweenBothDemandsInsteadOfFreezing) {
   ControllerParams p;
   ReachingController c(icub(), p);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(kChainJoints);
@@ -377,10 +377,16 @@ TEST(Controller, ConflictingThreatsAreAnInfeasibleSolveWithSafeFallback) {
   pps.parts[1].n_RC = -Eigen::Vector3d::UnitX();
   const Eigen::VectorXd before = c.commandedPositions();
   const ControlStep& s = c.step(0.02, before, pps);
-  EXPECT_EQ(s.status, QpStatus::kInfeasible);
-  EXPECT_EQ(s.event, ControlEvent::kSolverFailure);
-  EXPECT_TRUE(s.qdot_cmd.isZero(0.0));
-  EXPECT_EQ(c.commandedPositions(), before);
+  // The conflict is resolved (each joint may move anywhere between the two demands), the
+  // step is solved, and every command lies inside its adapted interval.
+  EXPECT_EQ(s.status, QpStatus::kOptimal);
+  EXPECT_EQ(s.event, ControlEvent::kNone);
+  EXPECT_TRUE(s.avoidance_conflict);
+  for (int v = 0; v < s.num_vars; ++v) {
+    EXPECT_LE(s.box_lo[v], s.box_hi[v]);
+    EXPECT_GE(s.qdot_star[v], s.box_lo[v] - 1e-9);
+    EXPECT_LE(s.qdot_star[v], s.box_hi[v] + 1e-9);
+  }
 }
 
 TEST(Controller, IpoptBackedControllerAgreesWithActiveSet) {
