@@ -146,11 +146,16 @@ std::vector<VertexInfluences> skinWeights(const std::vector<Eigen::Vector3f>& po
     std::array<int, kNumJoints> order;
     for (int j = 0; j < kNumJoints; ++j) order[j] = j;
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ww[a] > ww[b]; });
+    // Influences below 0.2 % are dropped (they move nothing visibly and cost time).
+    std::array<float, 4> kept{};
     float sum = 0;
-    for (int k = 0; k < 4; ++k) sum += ww[order[k]];
+    for (int k = 0; k < 4; ++k) {
+      kept[k] = ww[order[k]] >= 2e-3f * ww[order[0]] ? ww[order[k]] : 0.0f;
+      sum += kept[k];
+    }
     for (int k = 0; k < 4; ++k) {
       out[v].joint[k] = static_cast<std::uint8_t>(order[k]);
-      out[v].weight[k] = sum > 0 ? ww[order[k]] / sum : (k == 0 ? 1.0f : 0.0f);
+      out[v].weight[k] = sum > 0 ? kept[k] / sum : (k == 0 ? 1.0f : 0.0f);
     }
   }
   return out;

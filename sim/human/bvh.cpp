@@ -143,12 +143,19 @@ BvhClip loadBvh(const std::string& path, const SkeletonModel& sk, const std::str
       clip.q[f][j] =
           Eigen::Quaterniond(p >= 0 ? Eigen::Matrix3d(R[p].transpose() * R[j]) : R[j]).normalized();
     }
-    Eigen::Vector3d off = clip.scale * root;
-    off.x() -= clip.scale * root0.x();
-    off.y() -= clip.scale * root0.y();
-    off.z() -= sk.bind[idx(Joint::kPelvis)].z();
-    clip.pelvis_offset_H[f] = off;
+    clip.pelvis_offset_H[f] = clip.scale * (root - root0);
   }
+  // Height: the lower ankle stands at its bind height in the first frame (the clip's own
+  // floor level is not known, and its legs are not ours).
+  HumanPose pose;
+  pose.q = clip.q[0];
+  SkeletonState state;
+  forwardKinematics(sk, pose, state);
+  const double ankle =
+      std::min(state.p_WJ[idx(Joint::kLeftAnkle)].z(), state.p_WJ[idx(Joint::kRightAnkle)].z());
+  const double lift =
+      std::min(sk.bind[idx(Joint::kLeftAnkle)].z(), sk.bind[idx(Joint::kRightAnkle)].z()) - ankle;
+  for (auto& off : clip.pelvis_offset_H) off.z() += lift;
   return clip;
 }
 

@@ -8,8 +8,8 @@
 // clip's rest bone direction (limbs; the identity for the trunk), so the mannequin's limbs
 // point where the clip's limbs point and the rest pose (T-pose for CMU) maps correctly.
 // The root translation is scaled by (mannequin leg length / clip leg length), or `scale`
-// if given, and its horizontal position at the first frame sits at H's origin; clip y = 0
-// is the floor.
+// if given; its horizontal position at the first frame sits at H's origin, and its height
+// is set so that the lower ankle is at its bind-pose height in the first frame.
 #include <string>
 #include <vector>
 

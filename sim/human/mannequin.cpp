@@ -40,6 +40,8 @@ Mannequin::Mannequin(ModelKind kind, std::string source, SkeletonModel model,
 void Mannequin::setPose(const HumanPose& pose) {
   pose_ = pose;
   forwardKinematics(model_, pose_, state_);
+  // Apply each influence and sum (most vertices have 1–2 influences, so this beats
+  // blending the matrices first; measured).
   std::array<Eigen::Matrix3f, kNumJoints> R;
   std::array<Eigen::Vector3f, kNumJoints> p;
   for (int j = 0; j < kNumJoints; ++j) {
@@ -52,9 +54,8 @@ void Mannequin::setPose(const HumanPose& pose) {
     const Eigen::Vector3f& b = bind_positions_[v];
     const Eigen::Vector3f& nb = bind_normals_[v];
     Eigen::Vector3f x = Eigen::Vector3f::Zero(), nn = Eigen::Vector3f::Zero();
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 4 && inf.weight[k] != 0.0f; ++k) {
       const float w = inf.weight[k];
-      if (w == 0.0f) continue;
       const int j = inf.joint[k];
       x += w * (R[j] * b + p[j]);
       nn += w * (R[j] * nb);

@@ -34,7 +34,8 @@ struct MannequinSpec {
   std::string bone_map_path;  // kRiggedFile: YAML map from the file's bone names to joints
 };
 
-// Up to 4 bone influences per vertex (weights sum to 1).
+// Up to 4 bone influences per vertex: weights sum to 1, sorted by decreasing weight, unused
+// slots have weight 0 and come last.
 struct VertexInfluences {
   std::array<std::uint8_t, 4> joint{};
   std::array<float, 4> weight{};

@@ -48,7 +48,16 @@ void run(const Options& o) {
       cfg::resolve(*schema, wrapped, o.file.empty() ? "<defaults>" : o.file)["human"];
   human::MannequinSpec spec = human::mannequinSpec(resolved, o.file, base_dir);
   if (o.procedural) spec.kind = human::ModelKind::kProcedural;
-  human::Mannequin body = human::Mannequin::load(spec);
+  auto load = [&] {
+    try {
+      return human::Mannequin::load(spec);
+    } catch (const cfg::ConfigError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // a missing or unreadable body file is bad input
+      throw ppsbed::cli::UsageError(std::string("human: ") + e.what());
+    }
+  };
+  human::Mannequin body = load();
   const Eigen::Isometry3d X_WR = human::defaultX_WR();
   std::unique_ptr<human::Motion> motion;
   if (!o.bvh.empty()) {

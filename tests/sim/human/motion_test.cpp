@@ -233,28 +233,41 @@ TEST(Bvh, ClipPlaysAtTheRightSpeed) {
   ASSERT_EQ(clip.frames, ref.frames);
   EXPECT_NEAR(clip.frame_time, ref.frame_time, 1e-6);
   EXPECT_NEAR(clip.duration(), (ref.frames - 1) * ref.frame_time, 1e-3);
-  // The pelvis height at t = k · frame_time is the clip's Yposition of frame k (scaled);
-  // half-way between two frames it is their mean.
+  // The pelvis rises from its first-frame height by the clip's Yposition change of frame k
+  // (scaled) at t = k · frame_time; half-way between two frames it is their mean.
+  HumanPose pose;
+  bvhPose(clip, 0.0, false, pose);
+  const double z0 = pose.pelvis_offset_H.z();
   for (int k : {0, 100, 1000, 2000, ref.frames - 1}) {
-    HumanPose pose;
     bvhPose(clip, k * clip.frame_time, false, pose);
-    const double z = pose.pelvis_offset_H.z() + sk.bind[idx(Joint::kPelvis)].z();
-    EXPECT_NEAR(z, clip.scale * ref.root[k].y(), 1e-6) << k;
+    EXPECT_NEAR(pose.pelvis_offset_H.z() - z0, clip.scale * (ref.root[k].y() - ref.root[0].y()),
+                1e-6)
+        << k;
     // The clip moves along its z (forward, our x) and x (our y).
     EXPECT_NEAR(pose.pelvis_offset_H.x(), clip.scale * (ref.root[k].z() - ref.root[0].z()), 1e-6);
+    EXPECT_NEAR(pose.pelvis_offset_H.y(), clip.scale * (ref.root[k].x() - ref.root[0].x()), 1e-6);
   }
-  HumanPose pose;
   bvhPose(clip, 500.5 * clip.frame_time, false, pose);
-  EXPECT_NEAR(pose.pelvis_offset_H.z() + sk.bind[idx(Joint::kPelvis)].z(),
-              clip.scale * 0.5 * (ref.root[500].y() + ref.root[501].y()), 1e-6);
+  EXPECT_NEAR(pose.pelvis_offset_H.z() - z0,
+              clip.scale * (0.5 * (ref.root[500].y() + ref.root[501].y()) - ref.root[0].y()), 1e-6);
   // Played through the scenario with rate 2 and a time shift, frame k arrives at
   // shift + k · frame_time / 2.
   const auto h = resolveHuman("human: {model: procedural, bvh: {file: " + path +
                               ", rate: 2.0, time_shift: 1.0}}");
   const auto motion = makeMotion(h, sk, "test.yaml", "", defaultX_WR());
   motion->poseAt(1.0 + 1000 * clip.frame_time / 2, pose);
-  EXPECT_NEAR(pose.pelvis_offset_H.z() + sk.bind[idx(Joint::kPelvis)].z(),
-              clip.scale * ref.root[1000].y(), 1e-6);
+  EXPECT_NEAR(pose.pelvis_offset_H.z() - z0, clip.scale * (ref.root[1000].y() - ref.root[0].y()),
+              1e-6);
+  // Feet on the floor in the first frame.
+  {
+    Mannequin m0 = Mannequin::procedural(1.75);
+    HumanPose p0;
+    motion->poseAt(1.0, p0);
+    m0.setPose(p0);
+    const double low = std::min(m0.keypoints_W()[static_cast<int>(Keypoint::kLeftAnkle)].z(),
+                                m0.keypoints_W()[static_cast<int>(Keypoint::kRightAnkle)].z());
+    EXPECT_NEAR(low, sk.bind[idx(Joint::kLeftAnkle)].z(), 1e-9);
+  }
   // Sanity of the retarget: the mannequin stands on the floor (ankles a few cm up).
   Mannequin m = Mannequin::procedural(1.75);
   m.setPose(pose);
