@@ -209,7 +209,9 @@ TEST(BlazePoseRender, KeypointsWithin8PxOfTheTruth) {
   for (auto& [k, e] : errors) {
     std::sort(e.begin(), e.end());
     const Eigen::Vector2d mean = offset_sum[k] / static_cast<double>(e.size());
-    if (sameDefinition(k)) EXPECT_LE(e[e.size() / 2], kMaxMedianErrorPx) << kKeypointNames[k];
+    if (sameDefinition(k)) {
+      EXPECT_LE(e[e.size() / 2], kMaxMedianErrorPx) << kKeypointNames[k];
+    }
     std::printf("  %-10s n=%2zu median %5.2f max %5.2f  mean offset (du, dv) = (%+5.1f, %+5.1f)\n",
                 std::string(kKeypointNames[k]).c_str(), e.size(), e[e.size() / 2], e.back(),
                 mean.x(), mean.y());
