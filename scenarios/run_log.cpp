@@ -201,7 +201,7 @@ void RunLog::tick(const TickRecord& r) {
   // true clearance between that body part and that skin part's robot part.
   for (int s = 0; s < core::kNumSkinParts; ++s) {
     const core::PpsPartReading& p = r.pps->parts[s];
-    if (!p.active || p.cause < 0 || onset_m_[p.cause] >= 0) continue;
+    if (!p.active || p.cause < 0 || onset_t_[p.cause] >= 0) continue;
     const RobotPart rp = s == 0 ? RobotPart::kLeftForearm
                          : s == 1 ? RobotPart::kLeftHand
                          : s == 2 ? RobotPart::kRightForearm
@@ -258,7 +258,7 @@ nlohmann::ordered_json RunLog::finish(double sim_time) {
   s["min_clearance_time_s"] = mt;
   nlohmann::ordered_json onset = nlohmann::ordered_json::object(), onset_t = nlohmann::ordered_json::object();
   for (int k = 0; k < core::kNumKeypoints; ++k)
-    if (onset_m_[k] >= 0) {
+    if (onset_t_[k] >= 0) {
       onset[std::string(core::kKeypointNames[k])] = round9(onset_m_[k]);
       onset_t[std::string(core::kKeypointNames[k])] = round9(onset_t_[k]);
     }

@@ -1,0 +1,7 @@
+# Library code of `ppsbed batch` and `ppsbed regress`: sweep files, the SQLite catalogue,
+# child processes, digests of run outputs, baselines. Added from tools/CMakeLists.txt (the
+# commands' folder); its tests live in tests/tools.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+ppsbed_add_module(batch
+  SOURCES process.cpp sweep.cpp catalog.cpp digest.cpp progress.cpp baseline.cpp
+  DEPS ppsbed::scenarios ppsbed::config SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json fmt::fmt)
