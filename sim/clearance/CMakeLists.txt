@@ -1,4 +1,4 @@
-set(clearance_deps ppsbed::human ppsbed::bullet ppsbed::eigen)
+set(clearance_deps ppsbed::human ppsbed::bullet ppsbed::eigen ppsbed::assimp)
 if(TARGET ppsbed_kinematics)
   list(APPEND clearance_deps ppsbed::kinematics)
 endif()

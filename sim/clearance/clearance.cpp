@@ -1,6 +1,10 @@
 #include "sim/clearance/clearance.hpp"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <btBulletCollisionCommon.h>
+
+#include <assimp/Importer.hpp>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -57,10 +61,16 @@ std::unique_ptr<btConvexShape> makeShape(const RobotShape& s) {
     }
     case GeometryType::kSphere:
       return std::make_unique<btSphereShape>(s.size.x());
-    case GeometryType::kMesh:
-      break;
+    case GeometryType::kMesh: {
+      if (s.hull.empty()) break;
+      auto h = std::make_unique<btConvexHullShape>();
+      for (const auto& p : s.hull) h->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+      h->recalcLocalAabb();
+      h->setMargin(0.0);
+      return h;
+    }
   }
-  throw std::invalid_argument("clearance: mesh collision shapes are not supported");
+  throw std::invalid_argument("clearance: a mesh collision shape without vertices");
 }
 
 // One GJK (+ EPA when the cores overlap) query. Witness points in W.
@@ -112,17 +122,37 @@ std::optional<RobotPart> robotPartOfLink(const std::string& n) {
   return std::nullopt;
 }
 
+// The vertices of a mesh file, scaled (empty if assimp cannot read it).
+std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::Vector3d& scale) {
+  Assimp::Importer imp;
+  const aiScene* scene =
+      imp.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  std::vector<Eigen::Vector3d> out;
+  if (!scene) return out;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i)
+    for (unsigned v = 0; v < scene->mMeshes[i]->mNumVertices; ++v) {
+      const aiVector3D& p = scene->mMeshes[i]->mVertices[v];
+      out.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+    }
+  return out;
+}
+
 std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot, int* skipped) {
   std::vector<RobotShape> shapes;
   int n_skipped = 0;
   for (int l = 0; l < static_cast<int>(robot.links.size()); ++l) {
     const auto part = robotPartOfLink(robot.links[l].name);
+    if (!part) continue;
     for (const auto& g : robot.links[l].collisions) {
-      if (!part || g.type == GeometryType::kMesh) {
-        if (part) ++n_skipped;
-        continue;
+      RobotShape s{*part, l, g.type, g.size, g.X_LG, {}};
+      if (g.type == GeometryType::kMesh) {
+        s.hull = meshVertices(g.mesh_path, g.mesh_scale);
+        if (s.hull.empty()) {
+          ++n_skipped;
+          continue;
+        }
       }
-      shapes.push_back({*part, l, g.type, g.size, g.X_LG});
+      shapes.push_back(std::move(s));
     }
   }
   if (skipped) *skipped = n_skipped;
@@ -150,8 +180,17 @@ ClearanceProbe::ClearanceProbe(std::vector<RobotShape> shapes)
     }
 }
 
+ClearanceProbe::ClearanceProbe(std::pair<std::vector<RobotShape>, int> shapes_and_skipped)
+    : ClearanceProbe(std::move(shapes_and_skipped.first)) {
+  skipped_ = shapes_and_skipped.second;
+}
+
 ClearanceProbe::ClearanceProbe(const core::kinematics::RobotModel& robot)
-    : ClearanceProbe(robotShapes(robot, &skipped_)) {}
+    : ClearanceProbe([&robot] {
+        int skipped = 0;
+        auto shapes = robotShapes(robot, &skipped);
+        return std::pair{std::move(shapes), skipped};
+      }()) {}
 
 ClearanceProbe::~ClearanceProbe() = default;
 ClearanceProbe::ClearanceProbe(ClearanceProbe&&) noexcept = default;

@@ -3,9 +3,10 @@
 // human part, with witness points, from Bullet's convex distance queries (GJK, EPA for
 // penetration; double-precision Bullet). Frame W, metres; negative distance = penetration.
 //
-// Robot geometry: the URDF <collision> boxes, cylinders and spheres of each link (meshes
-// are approximated by nothing: they are skipped, and `skipped()` counts them). Links are
-// grouped into RobotParts by name:
+// Robot geometry: the URDF <collision> boxes, cylinders and spheres of each link, and
+// meshes as the convex hull of their vertices (read by assimp; a conservative stand-in
+// for a non-convex mesh; meshes that cannot be read are skipped and counted in
+// `skipped()`). Links are grouped into RobotParts by name:
 //   l_hand      : l_hand, l_wrist_*, l_palm, l_hand_*       (and r_ likewise)
 //   l_forearm   : l_forearm*, l_elbow_*
 //   l_upper_arm : l_upper_arm, l_shoulder_*
@@ -18,6 +19,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/kinematics/robot_model.hpp"
@@ -34,12 +36,14 @@ struct RobotShape {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents; cylinder: (r, r, length)
                                                    // along z; sphere: (r, r, r)
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // shape frame in the link frame
+  std::vector<Eigen::Vector3d>
+      hull;  // mesh: its vertices (scaled, shape frame); the query uses their convex hull
 };
 
 // The part a link belongs to by the naming rule above, or nullopt.
 std::optional<RobotPart> robotPartOfLink(const std::string& link_name);
 
-// The collision shapes of a robot model, grouped into parts (meshes skipped).
+// The collision shapes of a robot model, grouped into parts (unreadable meshes skipped).
 std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot,
                                     int* skipped = nullptr);
 
@@ -67,6 +71,7 @@ class ClearanceProbe {
   int skipped() const { return skipped_; }
 
  private:
+  ClearanceProbe(std::pair<std::vector<RobotShape>, int> shapes_and_skipped);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<RobotShape> shapes_;

@@ -251,3 +251,20 @@ TEST(Probe, MinimumPerPartPairOverShapes) {
 
 }  // namespace
 }  // namespace ppsbed::sim::clearance
+
+namespace ppsbed::sim::clearance {
+namespace {
+
+TEST(CapsuleHull, ConvexHullOfACubeIsTheCube) {
+  // A mesh shape given as the 8 corners of a cube must measure like the box.
+  RobotShape hull;
+  hull.type = GeometryType::kMesh;
+  for (int i = 0; i < 8; ++i)
+    hull.hull.emplace_back(i & 1 ? 0.1 : -0.1, i & 2 ? 0.2 : -0.2, i & 4 ? 0.3 : -0.3);
+  const auto d = shapeCapsuleDistance(hull, Eigen::Isometry3d::Identity(),
+                                      cap({0.2, 0.25, 0.35}, {0.4, 0.25, 0.35}, 0.02));
+  EXPECT_NEAR(d.distance, std::sqrt(0.1 * 0.1 + 0.05 * 0.05 + 0.05 * 0.05) - 0.02, kTol);
+}
+
+}  // namespace
+}  // namespace ppsbed::sim::clearance

@@ -14,6 +14,13 @@ TEST(RobotClearance, IcubAgainstTheMannequin) {
                                                     "/models/icub/icub_upper_body.urdf");
   ClearanceProbe probe(robot);
   ASSERT_FALSE(probe.shapes().empty());
+  EXPECT_EQ(probe.skipped(), 0);
+  // Every robot part has geometry.
+  for (int r = 0; r < kNumRobotParts; ++r) {
+    bool found = false;
+    for (const auto& sh : probe.shapes()) found = found || static_cast<int>(sh.part) == r;
+    EXPECT_TRUE(found) << kRobotPartNames[r];
+  }
   std::vector<Eigen::Isometry3d> X_RL, X_WL;
   core::kinematics::linkPoses(robot, Eigen::VectorXd::Zero(robot.numPositions()), X_RL);
   for (const auto& X : X_RL) X_WL.push_back(human::defaultX_WR() * X);
