@@ -1,9 +1,14 @@
 # sim/render: off-screen stereo rendering of the iCub's eyes through EGL (see README.md).
+# The tests that need an EGL context are "integration" (left out of PPSBED_UNIT_ONLY builds).
+set(render_egl_tests stereo_renderer_test.cpp robot_render_test.cpp render_badinput_test.cpp)
+if(PPSBED_UNIT_ONLY)
+  set(render_egl_tests)
+endif()
 ppsbed_add_module(render
   SOURCES egl_context.cpp camera.cpp labels.cpp mesh.cpp texture.cpp environment.cpp
           stereo_renderer.cpp ground_truth.cpp image_io.cpp head_kinematics.cpp
   DEPS ppsbed::msg ppsbed::kinematics ppsbed::eigen ppsbed::opencv ppsbed::gl ppsbed::assimp
-  TESTS stereo_renderer_test.cpp robot_render_test.cpp render_badinput_test.cpp
+  TESTS ${render_egl_tests}
   BENCHMARKS render_bench.cpp
   LABELS integration)
 

@@ -479,7 +479,19 @@ void StereoRenderer::render(const SceneState& scene, StereoRender& out) {
                                 " robot link poses given, the model has " +
                                 std::to_string(m.robot_links) + " links");
   }
-  if (scene.human != nullptr) checkHuman(*scene.human);
+  // The index check walks every index: only when the topology differs from the last upload.
+  if (scene.human != nullptr) {
+    const HumanMeshView& h = *scene.human;
+    const bool same_topology =
+        h.indices.size() == m.human_indices_copy.size() &&
+        h.part.size() == m.human_part_copy.size() &&
+        std::memcmp(h.indices.data(), m.human_indices_copy.data(), h.indices.size_bytes()) == 0 &&
+        std::memcmp(h.part.data(), m.human_part_copy.data(), h.part.size_bytes()) == 0;
+    if (!same_topology || h.positions.size() != m.human_vertices ||
+        h.normals.size() != m.human_vertices || h.colors.size() != m.human_vertices) {
+      checkHuman(h);
+    }
+  }
   m.context.makeCurrent();
   if (m.static_dirty) m.uploadStatic();
   const bool draw_human = scene.human != nullptr && !scene.human->indices.empty();

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the render tests: camera poses and a small human-like mesh.
 #include <Eigen/Geometry>
+#include <cstdlib>
 #include <vector>
 
 #include "core/msg/body.hpp"
@@ -8,6 +9,13 @@
 #include "sim/render/mesh.hpp"
 
 namespace ppsbed::sim::render::testing {
+
+// The renderer needs no display: every test process runs without DISPLAY/WAYLAND_DISPLAY.
+inline const bool kNoDisplay = [] {
+  unsetenv("DISPLAY");
+  unsetenv("WAYLAND_DISPLAY");
+  return true;
+}();
 
 // A camera at p_W looking along `forward` with image-down ≈ −z_W (OpenCV frame in W).
 inline Eigen::Isometry3d lookAlong(const Eigen::Vector3d& p_W, const Eigen::Vector3d& forward) {
