@@ -36,8 +36,7 @@ Eigen::Vector3d kp(const SkeletonModel& sk, const HumanPose& pose, Keypoint k) {
   return p[static_cast<int>(k)];
 }
 
-TEST(Ik, ReachesReachableTargetsToAMillimetre) {
-  const SkeletonModel sk = proceduralSkeleton(1.75);
+void expectReachesReachableTargets(const SkeletonModel& sk) {
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> u(-1.2, 1.2), flex(0.05, 2.4);
   SkeletonState s;
@@ -60,6 +59,16 @@ TEST(Ik, ReachesReachableTargetsToAMillimetre) {
       EXPECT_LT((ikEndPoint(sk, chain, s) - target).norm(), 1e-3);
     }
   }
+}
+
+TEST(Ik, ReachesReachableTargetsToAMillimetre) {
+  expectReachesReachableTargets(proceduralSkeleton(1.75));
+}
+
+TEST(Ik, ReachesReachableTargetsOnTheMakeHumanRig) {
+  REQUIRE_MAKEHUMAN();
+  // The A-pose rig: the bend axis is not perpendicular to the bones, the hand is offset.
+  expectReachesReachableTargets(test::makeHuman().skeleton());
 }
 
 TEST(Ik, ReportsUnreachableTargets) {
