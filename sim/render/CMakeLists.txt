@@ -25,3 +25,13 @@ gtest_discover_tests(render_unit_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS unit)
+
+# The command line: `ppsbed render --robot-only` writes its files; bad input exits with 2.
+if(NOT PPSBED_UNIT_ONLY)
+  set(render_cli_out ${CMAKE_CURRENT_BINARY_DIR}/render_cli_out)
+  add_test(NAME render_cli_robot_only
+    COMMAND bash -c "rm -rf '${render_cli_out}' && env -u DISPLAY '$<TARGET_FILE:ppsbed>' render --robot-only --neck-pitch-deg -25 --joint l_shoulder_pitch=-50 --joint l_elbow=60 --out '${render_cli_out}' && for f in left.png right.png depth_left.png depth_left.tiff depth_left_mm.png labels_left.png labels_left_raw.png depth_right.tiff overview.png; do test -s '${render_cli_out}'/$f || { echo missing $f; exit 1; }; done")
+  add_test(NAME render_cli_badinput
+    COMMAND bash -c "'$<TARGET_FILE:ppsbed>' render --robot-only --joint no_such_joint=3 --out '${render_cli_out}_bad'; rc=$?; test $rc -eq 2 || { echo exit $rc; exit 1; }")
+  set_tests_properties(render_cli_robot_only render_cli_badinput PROPERTIES LABELS integration)
+endif()

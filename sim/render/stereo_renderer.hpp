@@ -2,9 +2,10 @@
 // Off-screen stereo rendering of the scene from the iCub's two eye cameras (EGL, OpenGL 3.3
 // core, llvmpipe without a GPU).
 //
-// One render() draws, for each eye, colour (Phong-lit, textured environment), metric depth
-// along the camera's +z and a label per pixel (labels.hpp) in a single pass into a
-// framebuffer object with three attachments, then reads them back. The scene is:
+// One render() draws, for each eye, colour (Blinn-Phong lighting evaluated per vertex,
+// textured environment), metric depth along the camera's +z and a label per pixel
+// (labels.hpp) in a single pass into a framebuffer object with three attachments, then
+// reads them back. The scene is:
 //   - the environment (environment.hpp), static, uploaded once;
 //   - the robot's visual geometry (RobotModel::links[i].visuals: URDF boxes, cylinders,
 //     spheres and mesh files read with assimp), uploaded once, posed each frame from the
