@@ -244,6 +244,11 @@ TEST(Bvh, ClipPlaysAtTheRightSpeed) {
   EXPECT_NEAR(clip.duration(), (ref.frames - 1) * ref.frame_time, 1e-3);
   // The pelvis rises from its first-frame height by the clip's Yposition change of frame k
   // (scaled) at t = k · frame_time; half-way between two frames it is their mean.
+  // The committed example map plays the clip exactly like the built-in one.
+  const BvhClip same =
+      loadBvh(path, sk, std::string(PPSBED_SOURCE_DIR) + "/models/human/cmu_bone_map.yaml", 0.0);
+  EXPECT_TRUE(
+      same.q[1234][idx(Joint::kLeftElbow)].isApprox(clip.q[1234][idx(Joint::kLeftElbow)], 1e-12));
   HumanPose pose;
   bvhPose(clip, 0.0, false, pose);
   const double z0 = pose.pelvis_offset_H.z();
