@@ -4,6 +4,8 @@
 #include <epoxy/gl.h>
 
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <string_view>
 #include <vector>
 
@@ -81,10 +83,35 @@ EGLDisplay deviceDisplay(const char* client_ext, bool software_ok, std::string& 
   return EGL_NO_DISPLAY;
 }
 
+// eglGetPlatformDisplay returns the same handle to every caller and eglInitialize /
+// eglTerminate do not nest, so contexts of one process count their users per display and
+// only the last one terminates it.
+std::mutex& displayMutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<EGLDisplay, int>& displayUsers() {
+  static std::map<EGLDisplay, int> users;
+  return users;
+}
+void releaseDisplay(EGLDisplay d) {
+  std::lock_guard<std::mutex> lock(displayMutex());
+  auto it = displayUsers().find(d);
+  if (it == displayUsers().end() || --it->second == 0) {
+    if (it != displayUsers().end()) displayUsers().erase(it);
+    eglTerminate(d);
+  }
+}
+
 // Initialises `d` and creates a 3.3 core context; returns EGL_NO_CONTEXT and appends to
 // `why` on failure (the display is then terminated).
 EGLContext createContext(EGLDisplay d, const std::string& label, std::string& why) {
   EGLint major = 0, minor = 0;
+  {
+    // Count this user before anything can terminate the display.
+    std::lock_guard<std::mutex> lock(displayMutex());
+    ++displayUsers()[d];
+  }
   if (!eglInitialize(d, &major, &minor)) {
     why += "; " + label + ": eglInitialize failed (" + eglErrorName(eglGetError()) + ")";
     return EGL_NO_CONTEXT;
@@ -92,12 +119,12 @@ EGLContext createContext(EGLDisplay d, const std::string& label, std::string& wh
   const char* dpy_ext = eglQueryString(d, EGL_EXTENSIONS);
   if (!hasExtension(dpy_ext, "EGL_KHR_surfaceless_context")) {
     why += "; " + label + ": no EGL_KHR_surfaceless_context";
-    eglTerminate(d);
+    releaseDisplay(d);
     return EGL_NO_CONTEXT;
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
     why += "; " + label + ": eglBindAPI(EGL_OPENGL_API) failed";
-    eglTerminate(d);
+    releaseDisplay(d);
     return EGL_NO_CONTEXT;
   }
   EGLConfig config = nullptr;
@@ -122,7 +149,7 @@ EGLContext createContext(EGLDisplay d, const std::string& label, std::string& wh
       config = EGL_NO_CONFIG_KHR;
     } else {
       why += "; " + label + ": no EGL config for desktop OpenGL";
-      eglTerminate(d);
+      releaseDisplay(d);
       return EGL_NO_CONTEXT;
     }
   }
@@ -136,14 +163,14 @@ EGLContext createContext(EGLDisplay d, const std::string& label, std::string& wh
   EGLContext c = eglCreateContext(d, config, EGL_NO_CONTEXT, ctx_attribs);
   if (c == EGL_NO_CONTEXT) {
     why += "; " + label + ": no OpenGL 3.3 core context (" + eglErrorName(eglGetError()) + ")";
-    eglTerminate(d);
+    releaseDisplay(d);
     return EGL_NO_CONTEXT;
   }
   if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) {
     why += "; " + label + ": eglMakeCurrent without surface failed (" +
            eglErrorName(eglGetError()) + ")";
     eglDestroyContext(d, c);
-    eglTerminate(d);
+    releaseDisplay(d);
     return EGL_NO_CONTEXT;
   }
   return c;
@@ -221,7 +248,7 @@ EglContext::~EglContext() {
   if (display_ != nullptr) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != nullptr) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    releaseDisplay(display_);
   }
 }
 

@@ -97,6 +97,12 @@ struct StereoRenderer::Impl {
 
   explicit Impl(Platform p) : context(p) {}
   ~Impl() {
+    // Another renderer's context may be current on this thread.
+    try {
+      context.makeCurrent();
+    } catch (const EglError&) {
+      return;  // the context is gone; its objects went with it
+    }
     glDeleteProgram(program);
     glDeleteVertexArrays(1, &static_vao);
     glDeleteVertexArrays(1, &human_vao);

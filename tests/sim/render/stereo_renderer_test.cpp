@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <memory>
 #include <opencv2/core.hpp>
 
 #include "sim/render/camera.hpp"
@@ -203,6 +205,28 @@ TEST(StereoRenderer, TwoRendersAreByteIdentical) {
   cv::Scalar mean, stddev;
   cv::meanStdDev(first.frame.left, mean, stddev);
   EXPECT_GT(stddev[1], 15.0);
+}
+
+TEST(StereoRenderer, TwoRenderersInOneThreadKeepTheirOwnScenes) {
+  const Eigen::Isometry3d X_WC = lookAlong({0, 0, 1.0}, {-1, 0, 0});
+  auto a = std::make_unique<StereoRenderer>(flatParams(), noRoom(), nullptr);
+  a->addObject(makeSphere(0.2f), 41, {1, 0, 0}, Eigen::Isometry3d(Eigen::Translation3d(-1, 0, 1)));
+  const StereoRender first = a->render(sceneWith(X_WC, X_WC));
+  {
+    StereoRenderer b(flatParams(), noRoom(), nullptr);
+    b.addObject(makeBox({0.5f, 0.5f, 0.5f}), 42, {0, 1, 0},
+                Eigen::Isometry3d(Eigen::Translation3d(-1, 0, 1)));
+    const StereoRender other = b.render(sceneWith(X_WC, X_WC));
+    EXPECT_GT(cv::countNonZero(other.frame.labels_left == 42), 1000);
+    EXPECT_EQ(cv::countNonZero(other.frame.labels_left == 41), 0);
+  }  // b's context is destroyed while a's objects still exist
+  const StereoRender again = a->render(sceneWith(X_WC, X_WC));
+  EXPECT_EQ(cv::countNonZero(again.frame.labels_left == 42), 0);
+  EXPECT_EQ(std::memcmp(first.frame.left.data, again.frame.left.data, first.frame.left.total() * 3),
+            0);
+  EXPECT_EQ(std::memcmp(first.frame.labels_left.data, again.frame.labels_left.data,
+                        first.frame.labels_left.total() * 2),
+            0);
 }
 
 TEST(StereoRenderer, HumanOneMetreAheadShowsInBothEyesWithTheStereoShift) {
