@@ -25,6 +25,10 @@ function(ppsbed_add_module name)
   add_library(ppsbed::${name} ALIAS ${lib})
 
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  # The sanitizer CI build (PPSBED_UNIT_ONLY) compiles only the unit-test binaries.
+  if(PPSBED_UNIT_ONLY AND M_LABELS AND NOT "unit" IN_LIST M_LABELS)
+    set(M_TESTS)
+  endif()
   if(M_TESTS)
     set(test_files)
     foreach(t ${M_TESTS})

@@ -133,3 +133,19 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
     EXPECT_NE(std::string(e.what()).find("exists"), std::string::npos);
   }
 }
+
+// The same acceptance with the full perception (render → BlazePose → stereo → skeleton3D):
+// the network's misses and false positives must not let the human touch the robot.
+class AcceptanceBlazePose : public testing::TestWithParam<std::string> {};
+
+TEST_P(AcceptanceBlazePose, AvoidanceKeepsTheHumanOffWithTheRealPerception) {
+  const auto on = run(GetParam(), {"perception.keypoints=blazepose"}, "blazepose");
+  EXPECT_GT(handHeadClearance(on), 0.0) << on["min_clearance_m"].dump();
+  EXPECT_EQ(on["contacts"]["count"].get<int>(), 0);
+  // The head is seen (it is in view the whole run) within a few centimetres.
+  ASSERT_TRUE(on["perception_error_m"].contains("head"));
+  EXPECT_LT(on["perception_error_m"]["head"]["median"].get<double>(), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperScenarios, AcceptanceBlazePose,
+                         testing::Values("static_reach", "hand_vs_head", "circle"));
