@@ -1,10 +1,15 @@
 # The ppsbed command-line program. Each sub-command lives in its own
 # ppsbed/cmd_*.cpp and registers itself (see ppsbed/command.hpp), so a module adds its
 # command without touching main.cpp. PPSBED_CLI_DEPS lists the module libraries linked.
+
+# Library code of the batch and regress commands (scenarios/batch), built after the modules.
+if(TARGET ppsbed_scenarios AND EXISTS ${PROJECT_SOURCE_DIR}/scenarios/batch/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/scenarios/batch ${CMAKE_BINARY_DIR}/scenarios/batch)
+endif()
 file(GLOB PPSBED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ppsbed/*.cpp)
 add_executable(ppsbed ${PPSBED_CLI_SOURCES})
 set(PPSBED_CLI_DEPS)
-foreach(mod config msg kinematics world pps control keypoints stereo human clearance render scenarios)
+foreach(mod config msg kinematics world pps control keypoints stereo human clearance render scenarios batch)
   if(TARGET ppsbed_${mod})
     list(APPEND PPSBED_CLI_DEPS ppsbed_${mod})
     string(TOUPPER ${mod} MOD)

@@ -45,7 +45,8 @@ std::vector<std::string> listBaselines(const std::string& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw ConfigError(dir + ": no baseline files (*.json); make one with --update --add SCENARIO");
+  if (files.empty())
+    throw ConfigError(dir + ": no baseline files (*.json); make one with --update --add SCENARIO");
   return files;
 }
 
@@ -59,8 +60,9 @@ Baseline loadBaseline(const std::string& path) {
     throw ConfigError(path + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) throw ConfigError(path + ": expected a JSON object");
-  static const std::vector<std::string> kKeys = {"name",     "scenario", "overrides", "seed",   "min_clearance_m",
-                                                 "contacts", "sha256",   "versions",  "ee_error_median_m"};
+  static const std::vector<std::string> kKeys = {"name",   "scenario",        "overrides",
+                                                 "seed",   "min_clearance_m", "contacts",
+                                                 "sha256", "versions",        "ee_error_median_m"};
   for (const auto& [k, v] : j.items())
     if (std::find(kKeys.begin(), kKeys.end(), k) == kKeys.end()) {
       std::string msg = "unknown key";
@@ -79,7 +81,8 @@ Baseline loadBaseline(const std::string& path) {
     if (j.contains("overrides")) b.overrides = j["overrides"].get<std::vector<std::string>>();
     b.seed = j.value("seed", -1L);
     b.min_clearance_m = need("min_clearance_m");
-    if (!b.min_clearance_m.is_object()) fail(path, "min_clearance_m", "expected an object of pair → metres");
+    if (!b.min_clearance_m.is_object())
+      fail(path, "min_clearance_m", "expected an object of pair → metres");
     for (const auto& [pair, d] : b.min_clearance_m.items())
       if (!d.is_number()) fail(path, "min_clearance_m." + pair, "expected a number (m)");
     b.contacts = need("contacts").get<int>();
@@ -99,7 +102,8 @@ Baseline loadBaseline(const std::string& path) {
 }
 
 nlohmann::ordered_json makeBaseline(const std::string& name, const std::string& scenario,
-                                    const std::vector<std::string>& overrides, long seed, const std::string& run_dir) {
+                                    const std::vector<std::string>& overrides, long seed,
+                                    const std::string& run_dir) {
   const std::string summary_path = (fs::path(run_dir) / "summary.json").string();
   std::ifstream in(summary_path);
   if (!in) throw std::runtime_error(summary_path + ": cannot read");
@@ -121,7 +125,8 @@ nlohmann::ordered_json makeBaseline(const std::string& name, const std::string& 
 }
 
 std::vector<CheckRow> compareWithBaseline(const Baseline& b, const std::string& run_a,
-                                          const std::optional<std::string>& run_b, const CompareOptions& o) {
+                                          const std::optional<std::string>& run_b,
+                                          const CompareOptions& o) {
   std::vector<CheckRow> rows;
   const SummaryFigures now = readSummaryFigures((fs::path(run_a) / "summary.json").string());
   // Minimum clearance per pair.
@@ -156,8 +161,13 @@ std::vector<CheckRow> compareWithBaseline(const Baseline& b, const std::string& 
       rows.push_back({b.name, pair, "-", mm(d.get<double>()), "-", "new pair", false});
   // Contacts.
   {
-    CheckRow r{b.name, "contacts", std::to_string(b.contacts), std::to_string(now.contacts),
-               fmt::format("{:+d}", now.contacts - b.contacts), "ok", false};
+    CheckRow r{b.name,
+               "contacts",
+               std::to_string(b.contacts),
+               std::to_string(now.contacts),
+               fmt::format("{:+d}", now.contacts - b.contacts),
+               "ok",
+               false};
     if (now.contacts > b.contacts) {
       r.verdict = "FAIL (more contacts)";
       r.failed = true;
@@ -193,7 +203,8 @@ std::vector<CheckRow> compareWithBaseline(const Baseline& b, const std::string& 
 }
 
 std::string formatTable(const std::vector<CheckRow>& rows) {
-  const std::vector<std::string> head = {"baseline", "pair", "baseline value", "now", "delta", "verdict"};
+  const std::vector<std::string> head = {"baseline", "pair",  "baseline value",
+                                         "now",      "delta", "verdict"};
   std::array<std::size_t, 6> w{};
   for (int c = 0; c < 6; ++c) w[c] = head[c].size();
   auto cells = [](const CheckRow& r) {

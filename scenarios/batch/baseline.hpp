@@ -19,18 +19,18 @@
 namespace ppsbed::scenarios::batch {
 
 struct Baseline {
-  std::string file;       // the JSON file
+  std::string file;  // the JSON file
   std::string name;
-  std::string scenario;   // as written (relative to the file's folder)
+  std::string scenario;  // as written (relative to the file's folder)
   std::vector<std::string> overrides;
-  long seed = -1;         // -1: the scenario's own seed
+  long seed = -1;                          // -1: the scenario's own seed
   nlohmann::ordered_json min_clearance_m;  // {"robot/human": m}
   int contacts = 0;
   std::map<std::string, std::string> sha256;
   nlohmann::ordered_json versions;
 
-  std::string folder() const;        // the file's folder (absolute)
-  std::string scenarioPath() const;  // folder()/scenario
+  std::string folder() const;                     // the file's folder (absolute)
+  std::string scenarioPath() const;               // folder()/scenario
   std::vector<std::string> runOverrides() const;  // overrides + seed=N
 };
 

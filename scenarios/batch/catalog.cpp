@@ -21,8 +21,10 @@ class Stmt {
     return *this;
   }
   Stmt& real(double v) {
-    if (std::isfinite(v)) sqlite3_bind_double(s_, ++n_, v);
-    else sqlite3_bind_null(s_, ++n_);
+    if (std::isfinite(v))
+      sqlite3_bind_double(s_, ++n_, v);
+    else
+      sqlite3_bind_null(s_, ++n_);
     return *this;
   }
   Stmt& integer(long long v) {
@@ -85,10 +87,14 @@ RunStatus parseStatus(const std::string& s) {
 
 const char* runStatusName(RunStatus s) {
   switch (s) {
-    case RunStatus::kQueued: return "queued";
-    case RunStatus::kRunning: return "running";
-    case RunStatus::kDone: return "done";
-    case RunStatus::kFailed: return "failed";
+    case RunStatus::kQueued:
+      return "queued";
+    case RunStatus::kRunning:
+      return "running";
+    case RunStatus::kDone:
+      return "done";
+    case RunStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -118,7 +124,8 @@ SummaryFigures readSummaryFigures(const std::string& path) {
 }
 
 Catalog::Catalog(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -148,7 +155,10 @@ std::optional<std::string> Catalog::meta(const std::string& key) {
 }
 
 void Catalog::setMeta(const std::string& key, const std::string& value) {
-  Stmt(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", path_).text(key).text(value).step();
+  Stmt(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", path_)
+      .text(key)
+      .text(value)
+      .step();
 }
 
 void Catalog::reset() { exec("BEGIN; DELETE FROM runs; DELETE FROM meta; COMMIT;"); }
@@ -159,8 +169,10 @@ void Catalog::addRun(const SweepRun& r, const std::string& out_dir) {
          "VALUES (?, ?, ?, ?, ?, 'queued', ?)",
          path_);
   s.text(r.id).integer(r.index).text(r.parameters.dump()).text(nlohmann::json(r.overrides).dump());
-  if (r.seed >= 0) s.integer(r.seed);
-  else s.real(std::numeric_limits<double>::quiet_NaN());  // NULL: the scenario's seed
+  if (r.seed >= 0)
+    s.integer(r.seed);
+  else
+    s.real(std::numeric_limits<double>::quiet_NaN());  // NULL: the scenario's seed
   s.text(out_dir).step();
 }
 
@@ -172,31 +184,40 @@ std::optional<RunStatus> Catalog::status(const std::string& id) {
 }
 
 int Catalog::requeueRunning() {
-  Stmt(db_, "UPDATE runs SET status = 'queued', started = NULL WHERE status = 'running'", path_).step();
+  Stmt(db_, "UPDATE runs SET status = 'queued', started = NULL WHERE status = 'running'", path_)
+      .step();
   return sqlite3_changes(db_);
 }
 
 int Catalog::requeueFailed() {
-  Stmt(db_, "UPDATE runs SET status = 'queued', error = NULL, exit_code = NULL WHERE status = 'failed'", path_)
+  Stmt(db_,
+       "UPDATE runs SET status = 'queued', error = NULL, exit_code = NULL WHERE status = 'failed'",
+       path_)
       .step();
   return sqlite3_changes(db_);
 }
 
 void Catalog::markRunning(const std::string& id, const std::string& started) {
-  Stmt(db_, "UPDATE runs SET status = 'running', started = ?, finished = NULL, error = NULL WHERE id = ?", path_)
+  Stmt(
+      db_,
+      "UPDATE runs SET status = 'running', started = ?, finished = NULL, error = NULL WHERE id = ?",
+      path_)
       .text(started)
       .text(id)
       .step();
 }
 
 void Catalog::markQueued(const std::string& id) {
-  Stmt(db_, "UPDATE runs SET status = 'queued', started = NULL WHERE id = ?", path_).text(id).step();
+  Stmt(db_, "UPDATE runs SET status = 'queued', started = NULL WHERE id = ?", path_)
+      .text(id)
+      .step();
 }
 
 void Catalog::markDone(const std::string& id, const std::string& finished, double wall_time_s,
                        const SummaryFigures& f) {
   Stmt(db_,
-       "UPDATE runs SET status = 'done', finished = ?, wall_time_s = ?, exit_code = 0, error = NULL, "
+       "UPDATE runs SET status = 'done', finished = ?, wall_time_s = ?, exit_code = 0, error = "
+       "NULL, "
        "min_clearance_m = ?, min_clearance_pair = ?, min_clearance_pairs = ?, contacts = ?, "
        "contact_time_s = ?, ee_error_median_m = ?, real_time_factor = ? WHERE id = ?",
        path_)
@@ -213,9 +234,11 @@ void Catalog::markDone(const std::string& id, const std::string& finished, doubl
       .step();
 }
 
-void Catalog::markFailed(const std::string& id, const std::string& finished, double wall_time_s, int exit_code,
-                         const std::string& error) {
-  Stmt(db_, "UPDATE runs SET status = 'failed', finished = ?, wall_time_s = ?, exit_code = ?, error = ? WHERE id = ?",
+void Catalog::markFailed(const std::string& id, const std::string& finished, double wall_time_s,
+                         int exit_code, const std::string& error) {
+  Stmt(db_,
+       "UPDATE runs SET status = 'failed', finished = ?, wall_time_s = ?, exit_code = ?, error = ? "
+       "WHERE id = ?",
        path_)
       .text(finished)
       .real(wall_time_s)

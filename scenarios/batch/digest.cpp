@@ -41,7 +41,8 @@ std::string sha256Hex(std::string_view bytes) {
   unsigned char d[EVP_MAX_MD_SIZE];
   unsigned n = 0;
   if (!c.ctx || EVP_DigestInit_ex(c.ctx, EVP_sha256(), nullptr) != 1 ||
-      EVP_DigestUpdate(c.ctx, bytes.data(), bytes.size()) != 1 || EVP_DigestFinal_ex(c.ctx, d, &n) != 1)
+      EVP_DigestUpdate(c.ctx, bytes.data(), bytes.size()) != 1 ||
+      EVP_DigestFinal_ex(c.ctx, d, &n) != 1)
     throw std::runtime_error("SHA-256: OpenSSL digest failed");
   return hex(d, n);
 }

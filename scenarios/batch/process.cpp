@@ -19,7 +19,8 @@ namespace ppsbed::scenarios::batch {
 std::string selfExecutable() {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("/proc/self/exe: cannot find the ppsbed executable: " + ec.message());
+  if (ec)
+    throw std::runtime_error("/proc/self/exe: cannot find the ppsbed executable: " + ec.message());
   return p.string();
 }
 
@@ -30,7 +31,8 @@ pid_t spawnProcess(const ProcessSpec& spec) {
   args.push_back(nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start a process (fork): ") + std::strerror(errno));
+  if (pid < 0)
+    throw std::runtime_error(std::string("cannot start a process (fork): ") + std::strerror(errno));
   if (pid > 0) return pid;
   // Child: only async-signal-safe calls from here on.
   prctl(PR_SET_PDEATHSIG, SIGKILL);

@@ -29,8 +29,8 @@ pid_t spawnProcess(const ProcessSpec& spec);
 
 // How a child ended.
 struct ExitStatus {
-  int code = -1;    // exit code, or -1 when killed by a signal
-  int signal = 0;   // the signal that killed it, or 0
+  int code = -1;   // exit code, or -1 when killed by a signal
+  int signal = 0;  // the signal that killed it, or 0
   bool ok() const { return code == 0; }
   std::string describe() const;  // "exit status 2", "killed by signal 9 (Killed)"
 };

@@ -15,17 +15,23 @@ std::string formatDuration(double seconds) {
 
 std::string formatProgress(const Progress& p, int width) {
   const int finished = p.done + p.failed;
-  const int filled = p.total > 0 ? static_cast<int>(std::lround(width * static_cast<double>(finished) / p.total)) : width;
+  const int filled =
+      p.total > 0 ? static_cast<int>(std::lround(width * static_cast<double>(finished) / p.total))
+                  : width;
   std::string bar(static_cast<std::size_t>(std::clamp(filled, 0, width)), '#');
   bar.resize(static_cast<std::size_t>(width), '-');
   std::string eta;
   const int left = p.total - finished;
-  if (left == 0) eta = "finished";
-  else if (p.finished_now > 0) eta = "ETA " + formatDuration(p.elapsed_s / p.finished_now * left);
-  else eta = "ETA --:--";
+  if (left == 0)
+    eta = "finished";
+  else if (p.finished_now > 0)
+    eta = "ETA " + formatDuration(p.elapsed_s / p.finished_now * left);
+  else
+    eta = "ETA --:--";
   const int digits = static_cast<int>(std::to_string(p.total).size());
-  return fmt::format("[{}] {:>{}}/{} done {} failed {} running {} | {} elapsed, {}", bar, finished, digits,
-                     p.total, p.done, p.failed, p.running, formatDuration(p.elapsed_s), eta);
+  return fmt::format("[{}] {:>{}}/{} done {} failed {} running {} | {} elapsed, {}", bar, finished,
+                     digits, p.total, p.done, p.failed, p.running, formatDuration(p.elapsed_s),
+                     eta);
 }
 
 }  // namespace ppsbed::scenarios::batch

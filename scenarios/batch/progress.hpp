@@ -9,11 +9,11 @@ namespace ppsbed::scenarios::batch {
 
 struct Progress {
   int total = 0;
-  int done = 0;                // finished successfully (this session or before)
+  int done = 0;  // finished successfully (this session or before)
   int failed = 0;
   int running = 0;
-  int finished_now = 0;        // done or failed in this session
-  double elapsed_s = 0.0;      // since this session started
+  int finished_now = 0;    // done or failed in this session
+  double elapsed_s = 0.0;  // since this session started
 };
 
 // "m:ss" (or "h:mm:ss").

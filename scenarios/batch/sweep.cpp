@@ -24,8 +24,8 @@ std::string lastSegment(const std::string& key) {
 std::string slug(const std::string& s) {
   std::string out;
   for (char c : s) {
-    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_' ||
-                      c == '=' || c == '+';
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ||
+                      c == '_' || c == '=' || c == '+';
     out.push_back(keep ? c : '-');
   }
   return out;
@@ -37,11 +37,14 @@ cfg::NodePtr sweepSchema() {
       {"name", cfg::String("sweep", "a short name (default output folder runs/sweep_<name>)")},
       {"description", cfg::String("", "what the sweep is for")},
       {"scenario", cfg::RequiredString("the base scenario file, relative to the sweep file")},
-      {"set", cfg::List(cfg::String("", "a.b=value"), "overrides applied to every run (before the parameters)")},
+      {"set", cfg::List(cfg::String("", "a.b=value"),
+                        "overrides applied to every run (before the parameters)")},
       {"parameters",
-       cfg::OpenMap(cfg::List(cfg::String("", "one value (YAML scalar)"), "", true),
-                    "dotted scenario key (several joined by ',' take the same value) → list of values")},
-      {"seeds", cfg::List(cfg::Int(1, "a seed", 0, 9.2e18), "seeds of every combination (empty: the scenario's seed)")},
+       cfg::OpenMap(
+           cfg::List(cfg::String("", "one value (YAML scalar)"), "", true),
+           "dotted scenario key (several joined by ',' take the same value) → list of values")},
+      {"seeds", cfg::List(cfg::Int(1, "a seed", 0, 9.2e18),
+                          "seeds of every combination (empty: the scenario's seed)")},
   });
   return schema;
 }
@@ -62,7 +65,8 @@ Sweep loadSweep(const std::string& path) {
     fail(path, "scenario", "file '" + s.scenario + "' does not exist");
   for (const auto& v : r["set"]) {
     const std::string a = v.as<std::string>();
-    if (a.find('=') == std::string::npos) fail(path, "set", "expected key.path=value, got '" + a + "'");
+    if (a.find('=') == std::string::npos)
+      fail(path, "set", "expected key.path=value, got '" + a + "'");
     s.set.push_back(a);
   }
   for (const auto& kv : r["parameters"]) {
@@ -74,7 +78,8 @@ Sweep loadSweep(const std::string& path) {
       k.erase(k.find_last_not_of(" \t") + 1);
       if (k.empty() || k.find('=') != std::string::npos)
         fail(path, "parameters." + p.name, "expected dotted scenario keys separated by ','");
-      if (k == "seed") fail(path, "parameters." + p.name, "list seeds under 'seeds', not as a parameter");
+      if (k == "seed")
+        fail(path, "parameters." + p.name, "list seeds under 'seeds', not as a parameter");
       p.keys.push_back(k);
     }
     for (const auto& v : kv.second) p.values.push_back(v.as<std::string>());
@@ -135,7 +140,8 @@ void validateSweep(const Sweep& s, const std::vector<SweepRun>& runs) {
     try {
       scenarios::loadScenario(s.scenario, sets);
     } catch (const cfg::ConfigError& e) {
-      throw cfg::ConfigError(s.file + ": run " + r.id + " (" + r.parameters.dump() + "): " + e.what());
+      throw cfg::ConfigError(s.file + ": run " + r.id + " (" + r.parameters.dump() +
+                             "): " + e.what());
     }
   }
 }

@@ -29,19 +29,19 @@ struct SweepParameter {
 struct Sweep {
   std::string file;
   std::string name;
-  std::string scenario;             // path of the base scenario (relative to the cwd)
-  std::vector<std::string> set;     // fixed overrides for every run
+  std::string scenario;          // path of the base scenario (relative to the cwd)
+  std::vector<std::string> set;  // fixed overrides for every run
   std::vector<SweepParameter> parameters;
-  std::vector<long> seeds;          // empty: the scenario's own seed
+  std::vector<long> seeds;  // empty: the scenario's own seed
 };
 
 // One run of the batch.
 struct SweepRun {
   int index = 0;
-  std::string id;                     // folder name: "0003_r_hand=-0.5_head=1_s2"
-  nlohmann::ordered_json parameters;  // {"perception.valence.head": "1", ...} (+ "seed")
-  std::vector<std::string> overrides; // --set assignments (fixed ones first), without seed
-  long seed = -1;                     // -1: the scenario's own seed
+  std::string id;                      // folder name: "0003_r_hand=-0.5_head=1_s2"
+  nlohmann::ordered_json parameters;   // {"perception.valence.head": "1", ...} (+ "seed")
+  std::vector<std::string> overrides;  // --set assignments (fixed ones first), without seed
+  long seed = -1;                      // -1: the scenario's own seed
 };
 
 core::config::NodePtr sweepSchema();

@@ -1,0 +1,32 @@
+#pragma once
+// Helpers of the command-line tests: run the built ppsbed binary (PPSBED_EXE) and read its
+// exit status and output.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ppsbed::tools_test {
+
+struct CliResult {
+  int code = -1;  // exit code, -1 when killed by a signal
+  int signal = 0;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `ppsbed args...` (in `cwd` if given) to the end.
+CliResult runPpsbed(const std::vector<std::string>& args, const std::string& cwd = "");
+// Runs any program.
+CliResult runProgram(const std::vector<std::string>& argv, const std::string& cwd = "");
+
+// An empty folder under the test temp dir.
+std::filesystem::path freshDir(const std::string& name);
+
+// scenarios/static_reach.yaml of the source tree.
+std::string staticReach();
+// Overrides that make a short oracle run (no rendering).
+std::vector<std::string> shortOracle(double duration_s);
+
+std::string readFile(const std::filesystem::path& p);
+bool contains(const std::string& s, const std::string& part);
+
+}  // namespace ppsbed::tools_test

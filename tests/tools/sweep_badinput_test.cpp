@@ -1,0 +1,67 @@
+// Bad sweep files: each error names the file and the key, before any run starts.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/config/schema.hpp"
+#include "scenarios/batch/sweep.hpp"
+
+namespace bt = ppsbed::scenarios::batch;
+namespace fs = std::filesystem;
+using ppsbed::core::config::ConfigError;
+
+namespace {
+// The message of the error that loading (and validating) the sweep text raises, or "".
+std::string errorOf(const std::string& text) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_badinput";
+  fs::create_directories(dir);
+  std::ofstream(dir / "base.yaml") << "duration_s: 1\nperception: {keypoints: oracle}\n";
+  const fs::path p = dir / "bad.yaml";
+  std::ofstream(p) << text;
+  try {
+    const bt::Sweep s = bt::loadSweep(p.string());
+    bt::validateSweep(s, bt::expandSweep(s));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST(SweepBadInput, UnknownKeyInTheSweepFile) {
+  const std::string e = errorOf("scenario: base.yaml\nparameter: {duration_s: [1]}\n");
+  EXPECT_TRUE(has(e, "bad.yaml")) << e;
+  EXPECT_TRUE(has(e, "did you mean 'parameters'")) << e;
+}
+
+TEST(SweepBadInput, UnknownParameterIsRejectedWithASuggestion) {
+  const std::string e =
+      errorOf("scenario: base.yaml\nparameters: {perception.valense.head: [0, 1]}\n");
+  EXPECT_TRUE(has(e, "bad.yaml")) << e;
+  EXPECT_TRUE(has(e, "perception.valense")) << e;
+  EXPECT_TRUE(has(e, "did you mean 'valence'")) << e;
+}
+
+TEST(SweepBadInput, ValueOutOfRangeInOneCombination) {
+  // Only the second value is bad: every combination is checked.
+  const std::string e =
+      errorOf("scenario: base.yaml\nparameters: {perception.valence.head: [0.5, 1.5]}\n");
+  EXPECT_TRUE(has(e, "perception.valence.head")) << e;
+  EXPECT_TRUE(has(e, "maximum")) << e;
+  EXPECT_TRUE(has(e, "0001")) << e;  // the run's id
+}
+
+TEST(SweepBadInput, MissingScenarioEmptyListsAndBadSeeds) {
+  EXPECT_TRUE(has(errorOf("scenario: nope.yaml\n"), "does not exist"));
+  EXPECT_TRUE(has(errorOf("parameters: {duration_s: [1]}\n"), "scenario"));
+  EXPECT_TRUE(has(errorOf("scenario: base.yaml\nparameters: {duration_s: []}\n"), "non-empty"));
+  EXPECT_TRUE(has(errorOf("scenario: base.yaml\nseeds: [1, -3]\n"), "seeds.1"));
+  EXPECT_TRUE(has(errorOf("scenario: base.yaml\nparameters: {seed: [1, 2]}\n"), "seeds"));
+  EXPECT_TRUE(has(errorOf("scenario: base.yaml\nset: [duration_s]\n"), "key.path=value"));
+  EXPECT_TRUE(
+      has(errorOf("scenario: base.yaml\nparameters: {duration_s: 3}\n"), "expected a list"));
+}

@@ -1,0 +1,395 @@
+#!/usr/bin/python3
+"""Figure panels of one ppsbed run folder, after the paper's Fig. 4-6 (exp_all_normal,
+exp_all_dif, exp_all_circle).
+
+    /usr/bin/python3 tools/plot/plot_run.py RUN_DIR [--out DIR] [--only NAME ...] [--dpi N]
+
+Reads RUN_DIR/timeseries.csv (one row per control period), events.csv and config.yaml and
+writes, in DIR (default RUN_DIR/figures):
+
+  distance_activation.png  per robot part of the controlled arm (hand = end-effector,
+                           forearm = elbow): distance to the human's hands and head (lines)
+                           and the PPS activation a_pps (shaded, right axis) with the 0.2
+                           threshold and the 0.30 / 0.23 / 0.35 m reference distances
+  joint_velocities.png     one panel per arm joint: commanded velocity inside the adapted
+                           bounds (shaded), nominal bounds dashed (deg/s)
+  ee_error.png             end-effector error (to the filtered and to the raw reference)
+  clearance.png            minimum clearance per human body part over the robot's parts,
+                           ISO/TS 15066 protective separation distance S_p and margin
+  overview.png             the paper's layout: two distance-activation panels, the two
+                           joints whose bounds shrank most, the end-effector error
+
+Exit status 2 on bad input (not a run folder, no rows), 3 if matplotlib is missing.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as e:  # pragma: no cover - depends on the machine
+    sys.stderr.write("plot_run.py: %s: install the Debian package python3-matplotlib\n" % e)
+    sys.exit(3)
+
+FIGURES = ["distance_activation", "joint_velocities", "ee_error", "clearance", "overview"]
+THRESHOLD = 0.2
+# Distance at which a_pps passes 0.2 for valence 0, -0.5 and +1 (the authors' plots).
+REFERENCE_DISTANCES = [(0.30, "0.30 m (neutral)"), (0.23, "0.23 m (reduced, θ=-0.5)"),
+                       (0.35, "0.35 m (increased, θ=+1)")]
+HUMAN_COLOURS = {"l_hand": "tab:blue", "r_hand": "tab:cyan", "head": "tab:orange"}
+PPS_GREEN = "#7fcf7f"
+RAD2DEG = 180.0 / math.pi
+# Clearance figure: the parts the paper talks about drawn strong, the others thin (right side dashed).
+STRONG_PARTS = {"head", "l_hand", "r_hand", "torso"}
+PART_COLOURS = {"head": "tab:orange", "neck": "#e8a25c", "torso": "tab:brown", "l_upper_arm": "tab:green",
+                "r_upper_arm": "tab:green", "l_forearm": "tab:purple", "r_forearm": "tab:purple",
+                "l_hand": "tab:blue", "r_hand": "tab:cyan", "l_thigh": "tab:gray", "r_thigh": "tab:gray",
+                "l_shank": "tab:olive", "r_shank": "tab:olive"}
+
+
+class BadInput(Exception):
+    pass
+
+
+def read_csv(path):
+    """Columns of a CSV file as {name: list of strings}."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as e:
+        raise BadInput("%s: cannot read: %s" % (path, e.strerror))
+    if not rows:
+        raise BadInput("%s: empty file" % path)
+    header, body = rows[0], rows[1:]
+    cols = {h: [] for h in header}
+    for r in body:
+        for h, v in zip(header, r):
+            cols[h].append(v)
+    return cols
+
+
+def numeric(cols, name):
+    def conv(v):
+        try:
+            return float(v)
+        except ValueError:
+            return float("nan")
+    return np.array([conv(v) for v in cols[name]], dtype=float)
+
+
+class Run:
+    def __init__(self, run_dir):
+        self.dir = run_dir
+        ts = os.path.join(run_dir, "timeseries.csv")
+        if not os.path.exists(ts):
+            raise BadInput("%s: not a run folder (no timeseries.csv)" % run_dir)
+        self.cols = read_csv(ts)
+        if "t" not in self.cols:
+            raise BadInput("%s: no column 't'" % ts)
+        self.t = numeric(self.cols, "t")
+        if self.t.size < 2:
+            raise BadInput("%s: fewer than two rows: nothing to plot" % ts)
+        self.joints = [c[len("q_"):] for c in self.cols if c.startswith("q_")]
+        arm = [j for j in self.joints if not j.startswith("torso")]
+        self.side = "r" if arm and all(j.startswith("r_") for j in arm) else "l"
+        self.arm_joints = [j for j in arm if j.startswith(self.side + "_")]
+        self.name = os.path.basename(os.path.normpath(run_dir))
+        self.valence = {}
+        self.scenario = self.name
+        cfg = os.path.join(run_dir, "config.yaml")
+        try:
+            import yaml
+            with open(cfg) as f:
+                doc = yaml.safe_load(f) or {}
+            self.scenario = doc.get("name", self.name)
+            self.valence = ((doc.get("perception") or {}).get("valence")) or {}
+        except Exception:  # config is only used for labels
+            pass
+        self.events = []
+        ev = os.path.join(run_dir, "events.csv")
+        if os.path.exists(ev):
+            e = read_csv(ev)
+            for t, k, d in zip(e.get("t", []), e.get("kind", []), e.get("detail", [])):
+                try:
+                    self.events.append((float(t), k, d))
+                except ValueError:
+                    pass
+
+    def has(self, name):
+        return name in self.cols
+
+    def col(self, name):
+        return numeric(self.cols, name)
+
+    def title(self, what):
+        return "%s — %s" % (self.scenario, what)
+
+
+def shade_active(ax, t, active, colour="#cde8cd", label=None):
+    """Shades the intervals where `active` (0/1) is 1."""
+    on = np.nan_to_num(active) > 0.5
+    start = None
+    for i, v in enumerate(on):
+        if v and start is None:
+            start = t[i]
+        if (not v or i == len(on) - 1) and start is not None:
+            ax.axvspan(start, t[i], color=colour, alpha=0.5, lw=0, label=label)
+            label = None
+            start = None
+
+
+def distance_activation_panel(ax, run, part, legend=True):
+    """Distances from the human's hands and head to one robot part, a_pps on a twin axis."""
+    ax2 = ax.twinx()
+    skin = "a_pps_" + part
+    if run.has(skin):
+        a = np.nan_to_num(run.col(skin))
+        ax2.fill_between(run.t, 0, a, color=PPS_GREEN, alpha=0.45, lw=0, label="a_PPS (%s)" % part, step="post")
+        ax2.axhline(THRESHOLD, color="darkgreen", ls=":", lw=1.4, label="a_PPS threshold 0.2")
+    ax2.set_ylim(0, 1.05)
+    ax2.set_ylabel("PPS activation", color="green")
+    ax2.tick_params(axis="y", colors="green")
+    ax.set_zorder(ax2.get_zorder() + 1)
+    ax.patch.set_visible(False)
+    dmax = 0.0
+    for hp in ("l_hand", "r_hand", "head"):
+        name = "d_%s__%s" % (part, hp)
+        if run.has(name):
+            d = run.col(name)
+            dmax = max(dmax, np.nanmax(d) if np.isfinite(d).any() else 0)
+            ax.plot(run.t, d, color=HUMAN_COLOURS[hp], lw=1.6, label="human %s" % hp.replace("_", " "))
+    for k, (d, label) in enumerate(REFERENCE_DISTANCES):
+        ax.axhline(d, color="green", ls="--", lw=0.8, alpha=0.7)
+        # Labels inside the axes at the right end, staggered so that they do not overlap.
+        ax.text(0.995, d, label + " ", transform=ax.get_yaxis_transform(), va="bottom" if k != 1 else "top",
+                ha="right", fontsize=6.5, color="darkgreen",
+                bbox=dict(facecolor="white", edgecolor="none", alpha=0.7, pad=0.5))
+    ax.set_ylim(0, max(0.6, min(dmax * 1.05, 1.5)))
+    ax.set_ylabel("distance (m)")
+    kind = "end-effector" if part.endswith("hand") else "elbow / forearm"
+    ax.set_title("%s (%s): distance and activation" % (part, kind), fontsize=10, loc="left")
+    ax.grid(alpha=0.3)
+    if legend:
+        h1, l1 = ax.get_legend_handles_labels()
+        h2, l2 = ax2.get_legend_handles_labels()
+        ax.legend(h1 + h2, l1 + l2, loc="upper left", fontsize=7, ncol=5, framealpha=0.85)
+
+
+def joint_panel(ax, run, j, legend=False):
+    t = run.t
+    v = run.col("qdot_cmd_" + j) * RAD2DEG
+    lo_a, hi_a = run.col("vel_adapted_lo_" + j) * RAD2DEG, run.col("vel_adapted_hi_" + j) * RAD2DEG
+    lo_n, hi_n = run.col("vel_nominal_lo_" + j) * RAD2DEG, run.col("vel_nominal_hi_" + j) * RAD2DEG
+    ax.fill_between(t, lo_a, hi_a, color="lightsteelblue", alpha=0.7, lw=0, label="adapted bounds")
+    ax.plot(t, lo_n, color="navy", ls="--", lw=0.8, label="nominal bounds")
+    ax.plot(t, hi_n, color="navy", ls="--", lw=0.8)
+    ax.plot(t, v, color="tab:blue", lw=1.3, label="commanded q̇")
+    lim = np.nanmax(np.abs(np.concatenate([lo_n, hi_n, v])))
+    lim = 30.0 if not np.isfinite(lim) or lim == 0 else lim * 1.15
+    ax.set_ylim(-lim, lim)
+    ax.set_title(j, fontsize=9, loc="left")
+    ax.set_ylabel("deg/s", fontsize=8)
+    ax.grid(alpha=0.3)
+    ax.tick_params(labelsize=8)
+    if legend:
+        ax.legend(loc="lower left", fontsize=7, ncol=3, framealpha=0.85)
+
+
+def ee_panel(ax, run):
+    if run.has("active_%s_hand" % run.side):
+        shade_active(ax, run.t, run.col("active_%s_hand" % run.side), label="hand PPS above threshold")
+    if run.has("active_%s_forearm" % run.side):
+        shade_active(ax, run.t, run.col("active_%s_forearm" % run.side), colour="#f3dcb5",
+                     label="forearm PPS above threshold")
+    ax.plot(run.t, run.col("ee_error"), color="tab:red", lw=1.5, label="error to the filtered reference")
+    if run.has("ee_error_ref"):
+        ax.plot(run.t, run.col("ee_error_ref"), color="tab:purple", lw=1.0, ls="--", label="error to the target x_d")
+    ax.set_ylabel("error (m)")
+    ax.set_ylim(bottom=0)
+    ax.set_title("end-effector error", fontsize=10, loc="left")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left", fontsize=7, framealpha=0.85)
+
+
+def bound_shrink(run, j):
+    """Smallest adapted/nominal width ratio of a joint's velocity bounds over the run."""
+    w_a = run.col("vel_adapted_hi_" + j) - run.col("vel_adapted_lo_" + j)
+    w_n = run.col("vel_nominal_hi_" + j) - run.col("vel_nominal_lo_" + j)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = w_a / w_n
+    r = r[np.isfinite(r)]
+    return float(r.min()) if r.size else 1.0
+
+
+def mark_events(ax, run):
+    for t, kind, _ in run.events:
+        if "contact" in kind:
+            ax.axvline(t, color="red", lw=0.8, alpha=0.6)
+
+
+def fig_distance_activation(run):
+    fig, axes = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True)
+    for ax, part in zip(axes, [run.side + "_hand", run.side + "_forearm"]):
+        distance_activation_panel(ax, run, part)
+        mark_events(ax, run)
+    axes[-1].set_xlabel("time (s)")
+    fig.suptitle(run.title("distance – activation"), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def fig_joint_velocities(run):
+    js = run.arm_joints or run.joints
+    n = len(js)
+    ncol = 2
+    nrow = int(math.ceil(n / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(11, 1.9 * nrow + 1), sharex=True, squeeze=False)
+    for i, j in enumerate(js):
+        joint_panel(axes[i // ncol][i % ncol], run, j, legend=(i == 0 and n % ncol == 0))
+    for i in range(n, nrow * ncol):
+        spare = axes[i // ncol][i % ncol]
+        spare.axis("off")
+        if i == n:
+            h, l = axes[0][0].get_legend_handles_labels()
+            spare.legend(h, l, loc="center", fontsize=9, title="velocity (deg/s)")
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    if n % ncol:
+        axes[-2][ncol - 1].tick_params(labelbottom=True)
+        axes[-2][ncol - 1].set_xlabel("time (s)")
+    fig.suptitle(run.title("joint velocities and their adaptive bounds"), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def fig_ee_error(run):
+    fig, ax = plt.subplots(figsize=(11, 3.6))
+    ee_panel(ax, run)
+    ax.set_xlabel("time (s)")
+    fig.suptitle(run.title("end-effector error"), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def fig_clearance(run):
+    humans = []
+    robots = set()
+    for c in run.cols:
+        if c.startswith("d_") and "__" in c:
+            rp, hp = c[2:].split("__", 1)
+            robots.add(rp)
+            if hp not in humans:
+                humans.append(hp)
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(12.5, 7.5), sharex=True)
+    overall, overall_pair = None, None
+    robots = sorted(robots)
+    for i, hp in enumerate(humans):
+        d = np.vstack([run.col("d_%s__%s" % (rp, hp)) for rp in robots])
+        d = np.where(np.isfinite(d), d, np.inf)
+        m = d.min(axis=0)
+        which = d.argmin(axis=0)
+        m[~np.isfinite(m)] = np.nan
+        if overall is None:
+            overall = m.copy()
+            overall_pair = np.array(["%s/%s" % (robots[w], hp) for w in which], dtype=object)
+        else:
+            better = np.nan_to_num(m, nan=np.inf) < np.nan_to_num(overall, nan=np.inf)
+            overall[better] = m[better]
+            overall_pair[better] = ["%s/%s" % (robots[w], hp) for w in which[better]]
+        strong = hp in STRONG_PARTS
+        style = dict(lw=1.8 if strong else 0.9, alpha=1.0 if strong else 0.75,
+                     color=PART_COLOURS.get(hp, "gray"), ls="-" if strong or hp.startswith("l_") else "--")
+        ax.plot(run.t, m, label=hp.replace("_", " "), **style)
+        margin = "iso_margin_" + hp
+        if run.has(margin):
+            ax2.plot(run.t, run.col(margin), **style)
+    if run.has("iso_sp"):
+        ax.plot(run.t, run.col("iso_sp"), color="black", ls="--", lw=1.3, label="ISO/TS 15066 S_p")
+    if overall is not None and np.isfinite(overall).any():
+        k = int(np.nanargmin(overall))
+        ax.plot(run.t[k], overall[k], "kv", ms=7)
+        ax.annotate("min %.3f m (%s) at %.2f s" % (overall[k], overall_pair[k], run.t[k]), (run.t[k], overall[k]),
+                    xytext=(8, 14), textcoords="offset points", fontsize=8,
+                    bbox=dict(facecolor="white", edgecolor="gray", alpha=0.85, pad=2))
+    ax.axhline(0, color="red", lw=0.8)
+    top = np.nanmax(overall) if overall is not None and np.isfinite(overall).any() else 1.0
+    sp = np.nanmax(run.col("iso_sp")) if run.has("iso_sp") else 0.0
+    ax.set_ylim(bottom=min(0, np.nanmin(overall) if overall is not None else 0) - 0.01,
+                top=max(top, sp if np.isfinite(sp) else 0) * 1.08)
+    ax.set_ylabel("min clearance over robot parts (m)")
+    ax.set_title("clearance per human body part (true geometry)", fontsize=10, loc="left")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title="human part", title_fontsize=8)
+    ax.grid(alpha=0.3)
+    mark_events(ax, run)
+    ax2.axhline(0, color="red", lw=1.0)
+    lo, _ = ax2.get_ylim()
+    if lo < 0:
+        ax2.axhspan(lo, 0, color="red", alpha=0.08, lw=0)
+        ax2.set_ylim(bottom=lo)
+    ax2.set_ylabel("clearance − S_p (m)")
+    ax2.set_xlabel("time (s)")
+    ax2.set_title("ISO/TS 15066 speed-and-separation margin (below 0: closer than the protective distance)",
+                  fontsize=10, loc="left")
+    ax2.grid(alpha=0.3)
+    fig.suptitle(run.title("clearance"), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def fig_overview(run):
+    js = sorted(run.arm_joints or run.joints, key=lambda j: bound_shrink(run, j))[:2]
+    fig, axes = plt.subplots(3 + len(js), 1, figsize=(10, 2.3 * (3 + len(js)) + 0.5), sharex=True)
+    distance_activation_panel(axes[0], run, run.side + "_hand")
+    distance_activation_panel(axes[1], run, run.side + "_forearm", legend=False)
+    for i, j in enumerate(js):
+        joint_panel(axes[2 + i], run, j, legend=(i == 0))
+    ee_panel(axes[-1], run)
+    axes[-1].set_xlabel("time (s)")
+    fig.suptitle(run.title("overview (paper's Fig. 4 layout)"), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+MAKERS = {"distance_activation": fig_distance_activation, "joint_velocities": fig_joint_velocities,
+          "ee_error": fig_ee_error, "clearance": fig_clearance, "overview": fig_overview}
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--dpi", type=int, default=110)
+    a = ap.parse_args(argv)
+    try:
+        names = a.only or FIGURES
+        for n in names:
+            if n not in MAKERS:
+                raise BadInput("unknown figure '%s' (one of: %s)" % (n, ", ".join(FIGURES)))
+        run = Run(a.run_dir)
+        for need in ("ee_error", "q_" + (run.arm_joints[0] if run.arm_joints else "")):
+            if not run.has(need):
+                raise BadInput("%s/timeseries.csv: no column '%s'" % (a.run_dir, need))
+    except BadInput as e:
+        sys.stderr.write("plot_run.py: %s\n" % e)
+        return 2
+    out = a.out or os.path.join(a.run_dir, "figures")
+    os.makedirs(out, exist_ok=True)
+    for n in names:
+        fig = MAKERS[n](run)
+        path = os.path.join(out, n + ".png")
+        tmp = path + ".partial.png"
+        fig.savefig(tmp, dpi=a.dpi)
+        plt.close(fig)
+        os.replace(tmp, path)
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

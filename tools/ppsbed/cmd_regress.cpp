@@ -1,0 +1,209 @@
+// ppsbed regress [--baselines results/baselines] [--tolerance M] [--quick] [--update]
+//                [--add SCENARIO --name NAME --set k=v ... --seed N] [--jobs N] [--keep DIR]
+//
+// Re-runs every baseline (scenarios/batch/baseline.hpp) as `ppsbed run` processes and
+// compares: a minimum clearance that dropped by more than the tolerance, more contacts, or
+// outputs that are not deterministic (the two runs of a baseline differ; with --quick, one
+// run whose digests differ from the baseline) fail the check: the table is printed and
+// the exit status is 1. --update rewrites the baseline files from the new runs (after the
+// determinism check); --add makes a new baseline.
+#ifdef PPSBED_HAVE_BATCH
+#include <fmt/format.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "scenarios/atomic_file.hpp"
+#include "scenarios/batch/baseline.hpp"
+#include "scenarios/batch/digest.hpp"
+#include "scenarios/batch/process.hpp"
+#include "scenarios/scenario.hpp"
+#include "tools/ppsbed/command.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+namespace bt = ppsbed::scenarios::batch;
+
+struct RegressArgs {
+  std::string baselines = "results/baselines";
+  double tolerance = 0.01;
+  bool quick = false, update = false, verbose = false;
+  int jobs = 2;
+  std::string keep;
+  std::string add, name;
+  std::vector<std::string> sets;
+  long seed = -1;
+};
+
+// A run to make for one baseline: its folder and the process that writes it.
+struct Planned {
+  std::size_t baseline;
+  std::string dir;
+  bt::ProcessSpec spec;
+};
+
+void run(const RegressArgs& a) {
+  if (!(a.tolerance >= 0.0)) throw ppsbed::cli::UsageError("regress: --tolerance must be >= 0 (m)");
+  if (a.jobs < 1) throw ppsbed::cli::UsageError("regress: --jobs must be at least 1");
+  if (!a.add.empty() && !a.update) throw ppsbed::cli::UsageError("regress: --add needs --update");
+  if (a.add.empty() && (!a.sets.empty() || a.seed >= 0 || !a.name.empty()))
+    throw ppsbed::cli::UsageError(
+        "regress: --set, --seed and --name describe a new baseline: use them with --add");
+
+  // All baselines are read and checked (scenario exists and loads) before any run.
+  std::vector<bt::Baseline> baselines;
+  std::vector<std::string> targets;  // the JSON file each baseline is written to with --update
+  if (!a.add.empty()) {
+    if (!fs::is_directory(a.baselines)) fs::create_directories(a.baselines);
+    bt::Baseline b;
+    b.name = a.name.empty() ? fs::path(a.add).stem().string() : a.name;
+    const fs::path file = fs::path(a.baselines) / (b.name + ".json");
+    b.file = file.string();
+    // The scenario path as seen from the baseline's folder.
+    b.scenario = fs::relative(fs::absolute(a.add), fs::absolute(a.baselines)).string();
+    if (!fs::exists(a.add)) throw ppsbed::core::config::ConfigError(a.add + ": cannot open file");
+    b.overrides = a.sets;
+    b.seed = a.seed;
+    ppsbed::scenarios::loadScenario(b.scenarioPath(), b.runOverrides());
+    baselines.push_back(b);
+  } else {
+    for (const auto& f : bt::listBaselines(a.baselines)) baselines.push_back(bt::loadBaseline(f));
+  }
+  for (const auto& b : baselines) targets.push_back(b.file);
+
+  // Where the runs go.
+  std::string work = a.keep;
+  bool remove_work = false;
+  if (work.empty()) {
+    std::string tmpl = (fs::temp_directory_path() / "ppsbed-regress-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("regress: cannot make a temporary folder");
+    work = tmpl;
+    remove_work = true;
+  } else if (fs::exists(work) && !fs::is_empty(work)) {
+    throw ppsbed::cli::UsageError(work + ": --keep folder exists and is not empty");
+  }
+  fs::create_directories(work);
+
+  const std::string self = bt::selfExecutable();
+  const int repeats = a.quick ? 1 : 2;
+  std::vector<Planned> plan;
+  for (std::size_t i = 0; i < baselines.size(); ++i) {
+    const bt::Baseline& b = baselines[i];
+    for (int k = 0; k < repeats; ++k) {
+      Planned p;
+      p.baseline = i;
+      p.dir = (fs::absolute(work) / fmt::format("{:02d}_{}", i, b.name) / (k == 0 ? "a" : "b"))
+                  .string();
+      fs::create_directories(fs::path(p.dir).parent_path());
+      p.spec.argv = {self, "run", b.scenario};
+      for (const auto& o : b.overrides) {
+        p.spec.argv.push_back("--set");
+        p.spec.argv.push_back(o);
+      }
+      if (b.seed >= 0) {
+        p.spec.argv.push_back("--seed");
+        p.spec.argv.push_back(std::to_string(b.seed));
+      }
+      p.spec.argv.insert(p.spec.argv.end(), {"--out", p.dir, "--quiet"});
+      p.spec.cwd = b.folder();
+      p.spec.log_path = p.dir + ".log";
+      plan.push_back(std::move(p));
+    }
+  }
+  std::cerr << fmt::format("regress: {} baseline(s), {} run(s), {} at a time\n", baselines.size(),
+                           plan.size(), a.jobs);
+  std::vector<bt::ProcessSpec> specs;
+  for (const auto& p : plan) specs.push_back(p.spec);
+  std::vector<bt::ExitStatus> status(plan.size());
+  bt::runJobs(
+      specs, a.jobs, nullptr, [&](std::size_t i, bt::ExitStatus st) { status[i] = st; }, nullptr,
+      nullptr);
+
+  std::vector<bt::CheckRow> rows;
+  bt::CompareOptions opt;
+  opt.tolerance_m = a.tolerance;
+  opt.quick = a.quick;
+  opt.verbose = a.verbose;
+  bool failed = false;
+  for (std::size_t i = 0; i < baselines.size(); ++i) {
+    const bt::Baseline& b = baselines[i];
+    std::vector<std::size_t> mine;
+    for (std::size_t j = 0; j < plan.size(); ++j)
+      if (plan[j].baseline == i) mine.push_back(j);
+    bool runs_ok = true;
+    for (std::size_t j : mine)
+      if (!status[j].ok()) {
+        std::string tail = bt::fileTail(plan[j].spec.log_path, 300);
+        while (!tail.empty() && tail.back() == '\n') tail.pop_back();
+        std::replace(tail.begin(), tail.end(), '\n', ' ');
+        rows.push_back(
+            {b.name, "run", "-", "-", "-", "FAIL (" + status[j].describe() + "): " + tail, true});
+        runs_ok = false;
+      }
+    if (!runs_ok) {
+      failed = true;
+      continue;
+    }
+    const std::string& da = plan[mine[0]].dir;
+    const std::optional<std::string> db =
+        mine.size() > 1 ? std::optional(plan[mine[1]].dir) : std::nullopt;
+    if (a.update) {
+      // A new baseline must itself be deterministic.
+      if (db && bt::runDigests(da) != bt::runDigests(*db)) {
+        rows.push_back({b.name, "sha256", "-", "-", "-",
+                        "FAIL (not deterministic; baseline not written)", true});
+        failed = true;
+        continue;
+      }
+      const auto doc = bt::makeBaseline(b.name, b.scenario, b.overrides, b.seed, da);
+      ppsbed::scenarios::writeFileAtomically(targets[i], doc.dump(2) + "\n");
+      rows.push_back({b.name, "baseline", "-", "-", "-", "written to " + targets[i], false});
+      continue;
+    }
+    for (auto& r : bt::compareWithBaseline(b, da, db, opt)) {
+      failed = failed || r.failed;
+      rows.push_back(std::move(r));
+    }
+  }
+  std::cout << bt::formatTable(rows);
+  if (failed) {
+    std::cout << fmt::format("regress: FAILED (runs kept in {})\n", work);
+    std::exit(1);
+  }
+  std::cout << fmt::format("regress: {} baseline(s) {}\n", baselines.size(),
+                           a.update ? "written" : "ok");
+  if (remove_work) fs::remove_all(work);
+}
+
+void setup(CLI::App& app) {
+  auto* a = new RegressArgs;
+  app.add_option("--baselines", a->baselines,
+                 "folder of baseline JSON files (default results/baselines)");
+  app.add_option("--tolerance", a->tolerance,
+                 "allowed drop of a minimum clearance (m, default 0.01)");
+  app.add_flag("--quick", a->quick,
+               "one run per baseline; its output digests must equal the baseline's");
+  app.add_flag("--update", a->update,
+               "write the baseline files from new runs instead of comparing");
+  app.add_option("--add", a->add, "with --update: make a new baseline of this scenario file");
+  app.add_option("--name", a->name,
+                 "with --add: the baseline's name (default the scenario's file name)");
+  app.add_option("--set", a->sets, "with --add: an override of the new baseline (repeatable)")
+      ->take_all();
+  app.add_option("--seed", a->seed, "with --add: the new baseline's seed");
+  app.add_option("--jobs,-j", a->jobs, "runs at a time (default 2)");
+  app.add_option("--keep", a->keep,
+                 "write the runs here and keep them (default a temporary folder)");
+  app.add_flag("--verbose,-v", a->verbose,
+               "every pair and digest in the table, not only the minimum and failures");
+  app.callback([a] { run(*a); });
+}
+
+const ppsbed::cli::Registration reg{
+    "regress", "Re-run the baselines: minimum clearances and determinism", setup};
+
+}  // namespace
+#endif  // PPSBED_HAVE_BATCH
