@@ -180,32 +180,54 @@ double fitCapsuleRadius(const std::vector<Eigen::Vector3f>& positions,
 std::vector<Eigen::Vector3f> bodyColors(const std::vector<Eigen::Vector3f>& positions,
                                         const std::vector<VertexInfluences>& influences,
                                         const SkeletonModel& m) {
+  // Garment edges follow smooth geometric lines (collar, belt, sleeve hems) rather than
+  // the weight boundaries, which are ragged at the scale of the mesh's edges.
   const Eigen::Vector3f skin(0.86f, 0.66f, 0.54f), shirt(0.22f, 0.36f, 0.62f),
       trousers(0.24f, 0.24f, 0.28f), shoes(0.10f, 0.09f, 0.09f), hair(0.20f, 0.13f, 0.08f);
+  const double H = m.height;
   const Eigen::Vector3d nose = m.sites[static_cast<int>(Site::kNose)];
   const Eigen::Vector3d top = m.sites[static_cast<int>(Site::kHeadTop)];
   const Eigen::Vector3d head = m.bind[idx(Joint::kHead)];
+  const Eigen::Vector3d neck = m.bind[idx(Joint::kNeck)];
+  const double belt = m.bind[idx(Joint::kPelvis)].z() +
+                      0.35 * (m.bind[idx(Joint::kSpine)].z() - m.bind[idx(Joint::kPelvis)].z());
+  const double shoe =
+      std::max(m.bind[idx(Joint::kLeftAnkle)].z(), m.bind[idx(Joint::kRightAnkle)].z()) + 0.01 * H;
   std::vector<Eigen::Vector3f> c(positions.size());
   for (std::size_t v = 0; v < positions.size(); ++v) {
     const Joint j = static_cast<Joint>(influences[v].joint[0]);
     const Eigen::Vector3d p = positions[v].cast<double>();
     switch (j) {
+      case Joint::kLeftShoulder:
+      case Joint::kLeftElbow:
+      case Joint::kLeftWrist:
+      case Joint::kRightShoulder:
+      case Joint::kRightElbow:
+      case Joint::kRightWrist: {
+        const bool left =
+            j == Joint::kLeftShoulder || j == Joint::kLeftElbow || j == Joint::kLeftWrist;
+        const Eigen::Vector3d sh = m.bind[idx(left ? Joint::kLeftShoulder : Joint::kRightShoulder)];
+        const Eigen::Vector3d el = m.bind[idx(left ? Joint::kLeftElbow : Joint::kRightElbow)];
+        const double along = (p - sh).dot((el - sh).normalized()) / (el - sh).norm();
+        c[v] = along < 0.55 ? shirt : skin;  // short sleeves
+        break;
+      }
+      case Joint::kPelvis:
       case Joint::kSpine:
       case Joint::kChest:
-      case Joint::kLeftShoulder:
-      case Joint::kRightShoulder:
-        c[v] = shirt;
+      case Joint::kNeck: {
+        const double collar =
+            neck.z() - 0.012 * H + 0.45 * std::abs(p.y()) + (p.x() > neck.x() ? -0.01 * H : 0.0);
+        c[v] = p.z() < belt ? trousers : p.z() < collar ? shirt : skin;
         break;
-      case Joint::kPelvis:
+      }
       case Joint::kLeftHip:
       case Joint::kRightHip:
       case Joint::kLeftKnee:
       case Joint::kRightKnee:
-        c[v] = trousers;
-        break;
       case Joint::kLeftAnkle:
       case Joint::kRightAnkle:
-        c[v] = shoes;
+        c[v] = p.z() < shoe ? shoes : trousers;
         break;
       case Joint::kHead: {
         const bool crown = p.z() > nose.z() + 0.55 * (top.z() - nose.z());
@@ -213,8 +235,6 @@ std::vector<Eigen::Vector3f> bodyColors(const std::vector<Eigen::Vector3f>& posi
         c[v] = (crown || back) ? hair : skin;
         break;
       }
-      default:
-        c[v] = skin;
     }
   }
   return c;

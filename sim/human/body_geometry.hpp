@@ -47,8 +47,9 @@ double fitCapsuleRadius(const std::vector<Eigen::Vector3f>& positions,
 void fitBodyCapsules(SkeletonModel& model, const std::vector<Eigen::Vector3f>& positions,
                      const std::vector<VertexInfluences>& influences);
 
-// Albedo per vertex from its dominant bone: skin, shirt (torso, upper arms), trousers
-// (pelvis, legs), shoes (feet below the ankle), hair (top and back of the head).
+// Albedo per vertex from its dominant bone and smooth garment lines: shirt with short
+// sleeves and a round collar, trousers from a belt line, shoes below the ankles, hair on
+// the top and back of the head, skin elsewhere.
 std::vector<Eigen::Vector3f> bodyColors(const std::vector<Eigen::Vector3f>& positions,
                                         const std::vector<VertexInfluences>& influences,
                                         const SkeletonModel& model);
