@@ -206,9 +206,9 @@ def ee_panel(ax, run):
     if run.has("active_%s_forearm" % run.side):
         shade_active(ax, run.t, run.col("active_%s_forearm" % run.side), colour="#f3dcb5",
                      label="forearm PPS above threshold")
-    ax.plot(run.t, run.col("ee_error"), color="tab:red", lw=1.5, label="error to the filtered reference")
+    ax.plot(run.t, run.col("ee_error"), color="tab:red", lw=1.5, label="‖x_t − x_n‖: to the filtered reference")
     if run.has("ee_error_ref"):
-        ax.plot(run.t, run.col("ee_error_ref"), color="tab:purple", lw=1.0, ls="--", label="error to the target x_d")
+        ax.plot(run.t, run.col("ee_error_ref"), color="tab:purple", lw=1.0, ls="--", label="‖x_d − x_n‖: to the raw reference")
     ax.set_ylabel("error (m)")
     ax.set_ylim(bottom=0)
     ax.set_title("end-effector error", fontsize=10, loc="left")

@@ -66,7 +66,9 @@ void run(const RegressArgs& a) {
     b.scenario = fs::relative(fs::absolute(a.add), fs::absolute(a.baselines)).string();
     if (!fs::exists(a.add)) throw ppsbed::core::config::ConfigError(a.add + ": cannot open file");
     b.overrides = a.sets;
-    b.seed = a.seed;
+    // The seed is pinned in the baseline (the scenario's own when --seed is not given).
+    const auto scenario = ppsbed::scenarios::loadScenario(b.scenarioPath(), b.overrides);
+    b.seed = a.seed >= 0 ? a.seed : static_cast<long>(scenario.seed);
     ppsbed::scenarios::loadScenario(b.scenarioPath(), b.runOverrides());
     baselines.push_back(b);
   } else {
