@@ -13,7 +13,7 @@ robot:
   # The left hand starts at x_d, palm inwards (the pose the controller converges to).
   initial_joints_deg: {l_shoulder_pitch: -27.8, l_shoulder_roll: 24.9, l_shoulder_yaw: -1.8, l_elbow: 77.5,
                        l_wrist_prosup: -16.3, l_wrist_pitch: 6.5, l_wrist_yaw: 21.7,
-                       r_shoulder_pitch: -10, r_shoulder_roll: 15, r_elbow: 30}
+                       r_shoulder_pitch: 5, r_shoulder_roll: 35, r_elbow: 15}
   head: {neck_pitch_deg: -18, eyes_tilt_deg: -8, version_deg: -8, vergence_deg: 5}
 human:
   model: makehuman
