@@ -23,6 +23,7 @@
 #include "scenarios/run_log.hpp"
 #include "scenarios/safety.hpp"
 #include "sim/clearance/clearance.hpp"
+#include "sim/clearance/human_colliders.hpp"
 #include "sim/human/mannequin.hpp"
 #include "sim/human/motion.hpp"
 #include "sim/render/ground_truth.hpp"
@@ -58,10 +59,11 @@ struct Perceived {
 };
 
 void prepareFolder(const RunOptions& o) {
-  if (o.out_dir.empty()) throw std::runtime_error("no output folder given (--out DIR)");
+  // Bad input (exit status 2 on the command line): std::invalid_argument.
+  if (o.out_dir.empty()) throw std::invalid_argument("no output folder given (--out DIR)");
   if (fs::exists(o.out_dir)) {
     if (!o.force)
-      throw std::runtime_error(o.out_dir + ": output folder exists (use --force to replace its files)");
+      throw std::invalid_argument(o.out_dir + ": output folder exists (use --force to replace its files)");
     for (const char* f : {"timeseries.csv", "events.csv", "summary.json", "config.yaml", "timing.csv", "video.mp4"})
       fs::remove(fs::path(o.out_dir) / f);
   }
@@ -127,6 +129,13 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   const auto motion = sim::human::makeMotion(human_node, mannequin.skeleton(), s.file, s.base_dir, s.X_WR);
   sim::human::HumanPose pose;
   sim::clearance::ClearanceProbe probe(robot);
+  // The human's capsules in the physics world: kinematic, no contact response, moved every
+  // physics step; their contacts with the robot are recorded (events "physics_contact").
+  sim::clearance::HumanColliders colliders(mannequin.capsules_W());
+  colliders.addTo(world.collisionWorld(), sim::world::kOtherCollisionGroup, sim::world::kRobotCollisionGroup);
+  std::vector<sim::clearance::HumanContact> contacts;
+  contacts.reserve(64);
+  std::array<bool, core::kNumHumanParts> touching{};
 
   // --- Perception ----------------------------------------------------------------------
   core::stereo::StereoParams stereo_params =
@@ -224,10 +233,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     const double t = k * s.physics_dt;
     const bool camera_due = k % s.camera_every == 0;
     const bool control_due = k % s.control_every == 0;
-    if (camera_due || control_due) {
-      poseHuman(t, camera && camera_due);
-      readRobot();
-    }
+    poseHuman(t, camera && camera_due);
+    colliders.update(mannequin.capsules_W());
+    if (camera_due || control_due) readRobot();
     // perceive
     if (camera_due && (s.perception == PerceptionMode::kOracle || camera)) {
       Perceived out;
@@ -396,6 +404,22 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         }
         rec.margin_m[hp] = d - rec.protective_separation_m;
       }
+      // Contacts found by the physics world's collision detection in the last step.
+      colliders.collectContacts(world.collisionWorld(), contacts);
+      std::array<bool, core::kNumHumanParts> now{};
+      for (const auto& c : contacts) {
+        const int h = static_cast<int>(c.human);
+        if (c.depth <= 0.0 || now[h]) continue;
+        now[h] = true;
+        if (!touching[h]) {
+          const std::string* link = world.linkOf(c.other);
+          log.event(t, "physics_contact_start",
+                    fmt::format("{} touches {} ({:.4f} m deep)", core::kHumanPartNames[h], link ? *link : "?", c.depth));
+        }
+      }
+      for (int h = 0; h < core::kNumHumanParts; ++h)
+        if (touching[h] && !now[h]) log.event(t, "physics_contact_end", std::string(core::kHumanPartNames[h]));
+      touching = now;
       log.tick(rec);
       timing.write(fmt::format("{:.6f},{:.9f},{:.9f},{:.9f},{:.9f}\n", t, step->solve_time_s, frame_render,
                                frame_keypoints, frame_stereo));

@@ -36,7 +36,7 @@ Eigen::Isometry3d fromBt(const btTransform& t) {
 
 // Collision groups: the robot does not collide with itself (its links overlap at the
 // joints by design); other bodies of the world may collide with it.
-constexpr int kRobotGroup = 1 << 1;
+constexpr int kRobotGroup = kRobotCollisionGroup;
 constexpr int kRobotMask = ~kRobotGroup;
 }  // namespace
 
@@ -58,6 +58,7 @@ struct RobotWorld::Impl {
   std::vector<int> dof_link;   // movable index → Bullet link
   std::vector<int> body_link;  // URDF link → the URDF link whose body carries it
   std::vector<double> locked;  // movable index → locked value (rad), NaN if it moves
+  std::map<const btCollisionObject*, int> collider_link;  // collider → URDF link of its body
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
@@ -208,6 +209,7 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     }
     auto collider = std::make_unique<btMultiBodyLinkCollider>(I.body.get(), I.bt_index[b]);
     collider->setCollisionShape(shape);
+    I.collider_link[collider.get()] = static_cast<int>(b);
     I.world->addCollisionObject(collider.get(), kRobotGroup, has_geometry ? kRobotMask : 0);
     if (I.bt_index[b] < 0) I.body->setBaseCollider(collider.get());
     else I.body->getLink(I.bt_index[b]).m_collider = collider.get();
@@ -278,6 +280,13 @@ void RobotWorld::step() {
   }
   I.world->stepSimulation(params_.time_step, 0, params_.time_step);
   time_ += params_.time_step;
+}
+
+btCollisionWorld& RobotWorld::collisionWorld() { return *impl_->world; }
+
+const std::string* RobotWorld::linkOf(const btCollisionObject* object) const {
+  const auto it = impl_->collider_link.find(object);
+  return it == impl_->collider_link.end() ? nullptr : &model_.links[it->second].name;
 }
 
 Eigen::VectorXd RobotWorld::jointPositions() const {

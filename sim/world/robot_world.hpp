@@ -19,7 +19,15 @@
 
 #include "core/kinematics/robot_model.hpp"
 
+class btCollisionWorld;
+class btCollisionObject;
+
 namespace ppsbed::sim::world {
+
+// Collision filter groups of the world: the robot's links collide with everything but
+// each other; other bodies (the human's kinematic capsules) use kOtherGroup.
+inline constexpr int kRobotCollisionGroup = 1 << 1;
+inline constexpr int kOtherCollisionGroup = 1 << 2;
 
 struct WorldParams {
   double time_step = 0.001;                  // s (1 kHz)
@@ -59,6 +67,11 @@ class RobotWorld {
   Eigen::VectorXd jointVelocities() const;
   // Pose of every URDF link in W (same indexing as model().links), from Bullet's state.
   void linkPoses(std::vector<Eigen::Isometry3d>& X_WL) const;
+
+  // The Bullet world, for adding other collision objects (e.g. the human's colliders).
+  btCollisionWorld& collisionWorld();
+  // The URDF link whose body a collision object is, or nullptr if it is not the robot's.
+  const std::string* linkOf(const btCollisionObject* object) const;
 
  private:
   struct Impl;

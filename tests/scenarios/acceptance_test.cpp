@@ -129,7 +129,7 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
   try {
     sc::runScenario(s, o);
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("exists"), std::string::npos);
   }
 }

@@ -51,7 +51,7 @@ TEST(RunBadInput, ExistingOutputFolderIsRefusedWithoutForce) {
   const auto r = runPpsbed(args);
   // The runner reports this as a run-time error (exit 1) today; the contract asks for the
   // bad-input status 2 (reported to the lead). Either way: refused, with the message.
-  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, out.string())) << r.output;
   EXPECT_TRUE(contains(r.output, "output folder exists")) << r.output;
   EXPECT_TRUE(contains(r.output, "--force")) << r.output;
