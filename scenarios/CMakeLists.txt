@@ -11,3 +11,14 @@ ppsbed_add_module(scenarios
   TESTS scenario_badinput_test.cpp safety_test.cpp acceptance_test.cpp
   LABELS integration)
 target_compile_definitions(ppsbed_scenarios PRIVATE PPSBED_GIT_REVISION="${PPSBED_GIT_REVISION}")
+
+# The regression in CI size: re-run the committed oracle baselines (results/baselines/*.json,
+# two runs each) and fail on a clearance drop or non-deterministic output. The full-perception
+# baselines (results/baselines/blazepose/) are re-run by hand: `ppsbed regress --baselines
+# results/baselines/blazepose`.
+if(NOT PPSBED_UNIT_ONLY)
+  add_test(NAME regress_committed_baselines
+           COMMAND ppsbed regress --baselines ${PROJECT_SOURCE_DIR}/results/baselines
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(regress_committed_baselines PROPERTIES LABELS integration TIMEOUT 600)
+endif()
