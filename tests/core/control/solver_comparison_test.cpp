@@ -20,13 +20,20 @@ int numProblems() {
   return n;
 }
 
+// The same strongly active constraints. A constraint whose multiplier is ≈ 0 in one of the
+// solutions (|y| < kWeak) is degenerate: active or not, the optimum is the same, and an
+// interior-point solver stops just inside it while the active-set solver sits on it.
 bool sameActiveSet(const QpProblem& p, const QpSolution& a, const QpSolution& b) {
+  constexpr double kWeak = 1e-5;
   for (int i = 0; i < p.numVars(); ++i) {
     if (p.lb[i] == p.ub[i]) continue;  // fixed variable: either side is active
+    if (std::abs(a.y_box[i]) < kWeak || std::abs(b.y_box[i]) < kWeak) continue;
     if (a.active_box[i] != b.active_box[i]) return false;
   }
-  for (int r = 0; r < p.numRows(); ++r)
+  for (int r = 0; r < p.numRows(); ++r) {
+    if (std::abs(a.y_rows[r]) < kWeak || std::abs(b.y_rows[r]) < kWeak) continue;
     if (a.active_rows[r] != b.active_rows[r]) return false;
+  }
   return true;
 }
 
