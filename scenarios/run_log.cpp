@@ -49,19 +49,32 @@ double round9(double x) { return std::round(x * 1e9) / 1e9; }
 
 std::vector<HumanPart> humanPartsOfKeypoint(Keypoint k) {
   switch (k) {
-    case Keypoint::kHead: return {HumanPart::kHead};
-    case Keypoint::kLeftShoulder: return {HumanPart::kLeftUpperArm, HumanPart::kTorso};
-    case Keypoint::kRightShoulder: return {HumanPart::kRightUpperArm, HumanPart::kTorso};
-    case Keypoint::kLeftElbow: return {HumanPart::kLeftUpperArm, HumanPart::kLeftForearm};
-    case Keypoint::kRightElbow: return {HumanPart::kRightUpperArm, HumanPart::kRightForearm};
-    case Keypoint::kLeftHand: return {HumanPart::kLeftHand};
-    case Keypoint::kRightHand: return {HumanPart::kRightHand};
-    case Keypoint::kLeftHip: return {HumanPart::kTorso, HumanPart::kLeftThigh};
-    case Keypoint::kRightHip: return {HumanPart::kTorso, HumanPart::kRightThigh};
-    case Keypoint::kLeftKnee: return {HumanPart::kLeftThigh, HumanPart::kLeftShank};
-    case Keypoint::kRightKnee: return {HumanPart::kRightThigh, HumanPart::kRightShank};
-    case Keypoint::kLeftAnkle: return {HumanPart::kLeftShank};
-    case Keypoint::kRightAnkle: return {HumanPart::kRightShank};
+    case Keypoint::kHead:
+      return {HumanPart::kHead};
+    case Keypoint::kLeftShoulder:
+      return {HumanPart::kLeftUpperArm, HumanPart::kTorso};
+    case Keypoint::kRightShoulder:
+      return {HumanPart::kRightUpperArm, HumanPart::kTorso};
+    case Keypoint::kLeftElbow:
+      return {HumanPart::kLeftUpperArm, HumanPart::kLeftForearm};
+    case Keypoint::kRightElbow:
+      return {HumanPart::kRightUpperArm, HumanPart::kRightForearm};
+    case Keypoint::kLeftHand:
+      return {HumanPart::kLeftHand};
+    case Keypoint::kRightHand:
+      return {HumanPart::kRightHand};
+    case Keypoint::kLeftHip:
+      return {HumanPart::kTorso, HumanPart::kLeftThigh};
+    case Keypoint::kRightHip:
+      return {HumanPart::kTorso, HumanPart::kRightThigh};
+    case Keypoint::kLeftKnee:
+      return {HumanPart::kLeftThigh, HumanPart::kLeftShank};
+    case Keypoint::kRightKnee:
+      return {HumanPart::kRightThigh, HumanPart::kRightShank};
+    case Keypoint::kLeftAnkle:
+      return {HumanPart::kLeftShank};
+    case Keypoint::kRightAnkle:
+      return {HumanPart::kRightShank};
   }
   return {};
 }
@@ -86,7 +99,8 @@ void RunLog::header(const TickRecord& r) {
   auto col = [&](const std::string& name) { fmt::format_to(std::back_inserter(h), ",{}", name); };
   fmt::format_to(std::back_inserter(h), "t");
   const auto& names = *r.joint_names;
-  for (const char* what : {"q", "qdot_cmd", "vel_nominal_lo", "vel_nominal_hi", "vel_adapted_lo", "vel_adapted_hi"})
+  for (const char* what :
+       {"q", "qdot_cmd", "vel_nominal_lo", "vel_nominal_hi", "vel_adapted_lo", "vel_adapted_hi"})
     for (const auto& n : names) col(std::string(what) + "_" + n);
   for (const char* v : {"x_d", "x_t", "x_n"})
     for (const char* a : {"x", "y", "z"}) col(std::string(v) + "_" + a);
@@ -103,16 +117,20 @@ void RunLog::header(const TickRecord& r) {
   }
   for (int rp = 0; rp < sim::clearance::kNumRobotParts; ++rp)
     for (int hp = 0; hp < core::kNumHumanParts; ++hp)
-      col("d_" + std::string(sim::clearance::kRobotPartNames[rp]) + "__" + std::string(core::kHumanPartNames[hp]));
+      col("d_" + std::string(sim::clearance::kRobotPartNames[rp]) + "__" +
+          std::string(core::kHumanPartNames[hp]));
   for (int k = 0; k < core::kNumKeypoints; ++k)
-    for (const char* a : {"x", "y", "z"}) col("true_" + std::string(core::kKeypointNames[k]) + "_" + a);
+    for (const char* a : {"x", "y", "z"})
+      col("true_" + std::string(core::kKeypointNames[k]) + "_" + a);
   for (int k = 0; k < core::kNumKeypoints; ++k) {
-    for (const char* a : {"x", "y", "z"}) col("perc_" + std::string(core::kKeypointNames[k]) + "_" + a);
+    for (const char* a : {"x", "y", "z"})
+      col("perc_" + std::string(core::kKeypointNames[k]) + "_" + a);
   }
   col("obstacles");
   col("robot_speed");
   col("iso_sp");
-  for (int hp = 0; hp < core::kNumHumanParts; ++hp) col("iso_margin_" + std::string(core::kHumanPartNames[hp]));
+  for (int hp = 0; hp < core::kNumHumanParts; ++hp)
+    col("iso_margin_" + std::string(core::kHumanPartNames[hp]));
   col("solver_status");
   col("solver_iterations");
   col("control_event");
@@ -153,7 +171,8 @@ void RunLog::tick(const TickRecord& r) {
     fmt::format_to(std::back_inserter(row_), ",{}", p.active ? 1 : 0);
     appendVec(row_, p.p_RC);
     appendVec(row_, p.n_RC);
-    fmt::format_to(std::back_inserter(row_), ",{}", p.cause >= 0 ? core::kKeypointNames[p.cause] : std::string_view(""));
+    fmt::format_to(std::back_inserter(row_), ",{}",
+                   p.cause >= 0 ? core::kKeypointNames[p.cause] : std::string_view(""));
     if (p.active) ++active_ticks_[s];
   }
   const auto& cl = *r.clearance;
@@ -178,12 +197,15 @@ void RunLog::tick(const TickRecord& r) {
     }
     in_contact_[i] = contact;
   }
-  if (std::any_of(in_contact_.begin(), in_contact_.end(), [](bool b) { return b; })) contact_time_ += control_dt_;
+  if (std::any_of(in_contact_.begin(), in_contact_.end(), [](bool b) { return b; }))
+    contact_time_ += control_dt_;
   for (int k = 0; k < core::kNumKeypoints; ++k) appendVec(row_, r.true_keypoints_R[k]);
   for (int k = 0; k < core::kNumKeypoints; ++k) {
     const auto& p = r.perceived->points[k];
-    if (p.valid) appendVec(row_, p.p_R);
-    else row_.append(std::string_view(",,,"));
+    if (p.valid)
+      appendVec(row_, p.p_R);
+    else
+      row_.append(std::string_view(",,,"));
   }
   fmt::format_to(std::back_inserter(row_), ",{}", r.obstacles);
   appendNumber(row_, r.robot_speed);
@@ -193,8 +215,8 @@ void RunLog::tick(const TickRecord& r) {
     if (r.margin_m[hp] < 0) time_below_sp_[hp] += control_dt_;
     min_margin_[hp] = std::min(min_margin_[hp], r.margin_m[hp]);
   }
-  fmt::format_to(std::back_inserter(row_), ",{},{},{}\n", core::control::qpStatusName(c.status), c.iterations,
-                 core::control::controlEventName(c.event));
+  fmt::format_to(std::back_inserter(row_), ",{},{},{}\n", core::control::qpStatusName(c.status),
+                 c.iterations, core::control::controlEventName(c.event));
   timeseries_.write(std::string_view(row_.data(), row_.size()));
 
   // Avoidance onset: the first time a keypoint drives a skin part above the threshold, the
@@ -202,22 +224,25 @@ void RunLog::tick(const TickRecord& r) {
   for (int s = 0; s < core::kNumSkinParts; ++s) {
     const core::PpsPartReading& p = r.pps->parts[s];
     if (!p.active || p.cause < 0 || onset_t_[p.cause] >= 0) continue;
-    const RobotPart rp = s == 0 ? RobotPart::kLeftForearm
+    const RobotPart rp = s == 0   ? RobotPart::kLeftForearm
                          : s == 1 ? RobotPart::kLeftHand
                          : s == 2 ? RobotPart::kRightForearm
                                   : RobotPart::kRightHand;
     double d = kInf;
     for (HumanPart hp : humanPartsOfKeypoint(static_cast<Keypoint>(p.cause)))
-      d = std::min(d, cl[static_cast<int>(rp) * core::kNumHumanParts + static_cast<int>(hp)].distance);
+      d = std::min(d,
+                   cl[static_cast<int>(rp) * core::kNumHumanParts + static_cast<int>(hp)].distance);
     onset_m_[p.cause] = d;
     onset_t_[p.cause] = r.t;
-    event(r.t, "pps_onset", fmt::format("{} drove {} to a_pps {:.3f} at clearance {:.4f} m",
-                                        core::kKeypointNames[p.cause], core::kSkinPartNames[s], p.a_pps, d));
+    event(r.t, "pps_onset",
+          fmt::format("{} drove {} to a_pps {:.3f} at clearance {:.4f} m",
+                      core::kKeypointNames[p.cause], core::kSkinPartNames[s], p.a_pps, d));
   }
   if (c.event != core::control::ControlEvent::kNone) {
     ++solver_failures_;
-    event(r.t, "control_fallback", fmt::format("{} ({})", core::control::controlEventName(c.event),
-                                              core::control::qpStatusName(c.status)));
+    event(r.t, "control_fallback",
+          fmt::format("{} ({})", core::control::controlEventName(c.event),
+                      core::control::qpStatusName(c.status)));
   }
   ee_error_.push_back(c.position_error);
   ee_error_ref_.push_back(ee_ref);
@@ -247,7 +272,8 @@ nlohmann::ordered_json RunLog::finish(double sim_time) {
     for (int hp = 0; hp < core::kNumHumanParts; ++hp) {
       const int i = rp * core::kNumHumanParts + hp;
       if (!std::isfinite(min_d_[i])) continue;
-      const std::string key = std::string(sim::clearance::kRobotPartNames[rp]) + "/" + std::string(core::kHumanPartNames[hp]);
+      const std::string key = std::string(sim::clearance::kRobotPartNames[rp]) + "/" +
+                              std::string(core::kHumanPartNames[hp]);
       mc[key] = round9(min_d_[i]);
       mt[key] = round9(min_t_[i]);
     }
@@ -256,7 +282,8 @@ nlohmann::ordered_json RunLog::finish(double sim_time) {
   s["avoidance"] = avoidance_;
   s["min_clearance_m"] = mc;
   s["min_clearance_time_s"] = mt;
-  nlohmann::ordered_json onset = nlohmann::ordered_json::object(), onset_t = nlohmann::ordered_json::object();
+  nlohmann::ordered_json onset = nlohmann::ordered_json::object(),
+                         onset_t = nlohmann::ordered_json::object();
   for (int k = 0; k < core::kNumKeypoints; ++k)
     if (onset_t_[k] >= 0) {
       onset[std::string(core::kKeypointNames[k])] = round9(onset_m_[k]);
@@ -275,18 +302,21 @@ nlohmann::ordered_json RunLog::finish(double sim_time) {
   for (int k = 0; k < core::kNumKeypoints; ++k) {
     const auto e = perception_errors_.summary(static_cast<Keypoint>(k));
     if (e.frames_true == 0) continue;
-    perception[std::string(core::kKeypointNames[k])] = {{"median", round9(e.error3d_m.median)},
-                                                         {"p95", round9(e.error3d_m.p95)},
-                                                         {"dropout", round9(e.dropout_rate)},
-                                                         {"frames", e.frames_true},
-                                                         {"median_2d_px", round9(e.error2d_px.median)}};
+    perception[std::string(core::kKeypointNames[k])] = {
+        {"median", round9(e.error3d_m.median)},
+        {"p95", round9(e.error3d_m.p95)},
+        {"dropout", round9(e.dropout_rate)},
+        {"frames", e.frames_true},
+        {"median_2d_px", round9(e.error2d_px.median)}};
   }
   s["perception_error_m"] = perception;
   s["contacts"] = {{"count", contacts_}, {"time_s", round9(contact_time_)}};
-  nlohmann::ordered_json below = nlohmann::ordered_json::object(), margin = nlohmann::ordered_json::object();
+  nlohmann::ordered_json below = nlohmann::ordered_json::object(),
+                         margin = nlohmann::ordered_json::object();
   for (int hp = 0; hp < core::kNumHumanParts; ++hp) {
     below[std::string(core::kHumanPartNames[hp])] = round9(time_below_sp_[hp]);
-    margin[std::string(core::kHumanPartNames[hp])] = std::isfinite(min_margin_[hp]) ? round9(min_margin_[hp]) : 0.0;
+    margin[std::string(core::kHumanPartNames[hp])] =
+        std::isfinite(min_margin_[hp]) ? round9(min_margin_[hp]) : 0.0;
   }
   s["iso15066"] = {{"time_below_protective_separation_s", below}, {"min_margin_m", margin}};
   s["control"] = {{"fallbacks", solver_failures_}};

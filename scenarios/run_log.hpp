@@ -27,10 +27,10 @@ struct TickRecord {
   const core::PpsReading* pps = nullptr;
   const std::vector<sim::clearance::ClearanceSample>* clearance = nullptr;  // kNumPairs
   std::array<Eigen::Vector3d, core::kNumKeypoints> true_keypoints_R{};
-  const core::Skeleton3D* perceived = nullptr;  // the skeleton behind the obstacles in use
-  int obstacles = 0;                            // obstacles the PPS saw this period
-  double protective_separation_m = 0.0;         // ISO/TS 15066 S_p at this robot speed
-  double robot_speed = 0.0;                     // fastest robot part point (m/s)
+  const core::Skeleton3D* perceived = nullptr;          // the skeleton behind the obstacles in use
+  int obstacles = 0;                                    // obstacles the PPS saw this period
+  double protective_separation_m = 0.0;                 // ISO/TS 15066 S_p at this robot speed
+  double robot_speed = 0.0;                             // fastest robot part point (m/s)
   std::array<double, core::kNumHumanParts> margin_m{};  // min clearance − S_p per human part
 };
 

@@ -42,7 +42,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 // A stage timer that adds its wall time to a StageTimes field.
 struct Timed {
@@ -63,8 +65,10 @@ void prepareFolder(const RunOptions& o) {
   if (o.out_dir.empty()) throw std::invalid_argument("no output folder given (--out DIR)");
   if (fs::exists(o.out_dir)) {
     if (!o.force)
-      throw std::invalid_argument(o.out_dir + ": output folder exists (use --force to replace its files)");
-    for (const char* f : {"timeseries.csv", "events.csv", "summary.json", "config.yaml", "timing.csv", "video.mp4"})
+      throw std::invalid_argument(o.out_dir +
+                                  ": output folder exists (use --force to replace its files)");
+    for (const char* f :
+         {"timeseries.csv", "events.csv", "summary.json", "config.yaml", "timing.csv", "video.mp4"})
       fs::remove(fs::path(o.out_dir) / f);
   }
   fs::create_directories(o.out_dir);
@@ -85,12 +89,14 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     q0[k] = std::clamp(0.0, j.lower, j.upper);
   }
   for (const auto& [name, value] : s.initial_joints) {
-    if (!std::any_of(robot.joints.begin(), robot.joints.end(), [&](const kin::Joint& j) { return j.name == name; }))
-      throw core::config::ConfigError(s.file + ": key 'robot.initial_joints_deg." + name + "': no such joint in " +
-                                      s.urdf_path);
+    if (!std::any_of(robot.joints.begin(), robot.joints.end(),
+                     [&](const kin::Joint& j) { return j.name == name; }))
+      throw core::config::ConfigError(s.file + ": key 'robot.initial_joints_deg." + name +
+                                      "': no such joint in " + s.urdf_path);
     const kin::Joint& j = robot.joints[robot.jointIndex(name)];
     if (j.movable_index < 0)
-      throw core::config::ConfigError(s.file + ": key 'robot.initial_joints_deg." + name + "': joint is fixed");
+      throw core::config::ConfigError(s.file + ": key 'robot.initial_joints_deg." + name +
+                                      "': joint is fixed");
     q0[j.movable_index] = std::clamp(value, j.lower, j.upper);
   }
   sim::render::HeadAngles head{s.head[0], s.head[1], s.head[2], s.head[3], s.head[4], s.head[5]};
@@ -118,28 +124,33 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   std::vector<std::string> joint_names = chain.joint_names;
 
   // --- PPS, human, clearance -----------------------------------------------------------
-  const core::pps::PpsModel pps_model = core::pps::loadPpsModelFromConfig(section(s, "pps"), s.file);
+  const core::pps::PpsModel pps_model =
+      core::pps::loadPpsModelFromConfig(section(s, "pps"), s.file);
   core::pps::PpsState pps_state(pps_model);
   core::PpsReading pps_reading;
   std::array<int, core::kNumSkinParts> skin_link{};
-  for (int p = 0; p < core::kNumSkinParts; ++p) skin_link[p] = robot.linkIndex(std::string(core::kSkinPartFrames[p]));
+  for (int p = 0; p < core::kNumSkinParts; ++p)
+    skin_link[p] = robot.linkIndex(std::string(core::kSkinPartFrames[p]));
 
   const YAML::Node human_node = section(s, "human");
-  sim::human::Mannequin mannequin = sim::human::Mannequin::load(sim::human::mannequinSpec(human_node, s.file, s.base_dir));
-  const auto motion = sim::human::makeMotion(human_node, mannequin.skeleton(), s.file, s.base_dir, s.X_WR);
+  sim::human::Mannequin mannequin =
+      sim::human::Mannequin::load(sim::human::mannequinSpec(human_node, s.file, s.base_dir));
+  const auto motion =
+      sim::human::makeMotion(human_node, mannequin.skeleton(), s.file, s.base_dir, s.X_WR);
   sim::human::HumanPose pose;
   sim::clearance::ClearanceProbe probe(robot);
   // The human's capsules in the physics world: kinematic, no contact response, moved every
   // physics step; their contacts with the robot are recorded (events "physics_contact").
   sim::clearance::HumanColliders colliders(mannequin.capsules_W());
-  colliders.addTo(world.collisionWorld(), sim::world::kOtherCollisionGroup, sim::world::kRobotCollisionGroup);
+  colliders.addTo(world.collisionWorld(), sim::world::kOtherCollisionGroup,
+                  sim::world::kRobotCollisionGroup);
   std::vector<sim::clearance::HumanContact> contacts;
   contacts.reserve(64);
   std::array<bool, core::kNumHumanParts> touching{};
 
   // --- Perception ----------------------------------------------------------------------
-  core::stereo::StereoParams stereo_params =
-      core::stereo::stereoParamsFromNode(section(s, "perception.stereo"), s.file, "perception.stereo");
+  core::stereo::StereoParams stereo_params = core::stereo::stereoParamsFromNode(
+      section(s, "perception.stereo"), s.file, "perception.stereo");
   stereo_params.skeleton.valence = s.valence;
   stereo_params.skeleton.obstacle_radius_m = s.obstacle_radius_m;
   stereo_params.skeleton.hold_time_s = s.obstacle_hold_s;
@@ -179,7 +190,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     stereo = std::make_unique<core::stereo::StereoPipeline>(stereo_params);
   }
   core::keypoints::DelayLine<Perceived> released(s.latency_s);
-  Perceived current;           // the perception result the PPS uses
+  Perceived current;  // the perception result the PPS uses
   bool have_current = false;
   double current_released_at = -1e9;
   std::mt19937_64 oracle_rng(s.seed);
@@ -195,7 +206,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   if (video) {
     writer.emplace(video_partial, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
                    1.0 / (s.camera_every * s.physics_dt), cv::Size(2 * K.width, K.height));
-    if (!writer->isOpened()) throw std::runtime_error(video_partial + ": cannot open the video writer (OpenCV videoio/ffmpeg)");
+    if (!writer->isOpened())
+      throw std::runtime_error(video_partial +
+                               ": cannot open the video writer (OpenCV videoio/ffmpeg)");
   }
   AtomicFile timing(options.out_dir + "/timing.csv");
   timing.write("t,control_solve_s,frame_render_s,frame_keypoints_s,frame_stereo_s\n");
@@ -220,8 +233,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     Timed timed{times.human};
     sim::human::MotionStatus ms;
     motion->poseAt(t, pose, &ms);
-    if (skin) mannequin.setPose(pose);
-    else mannequin.setSkeletonPose(pose);
+    if (skin)
+      mannequin.setPose(pose);
+    else
+      mannequin.setSkeletonPose(pose);
     for (int k = 0; k < core::kNumKeypoints; ++k) true_R[k] = X_RW * mannequin.keypoints_W()[k];
   };
   auto readRobot = [&] {
@@ -260,8 +275,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
       truth.t = t;
       core::Keypoints2D truth2d;
       if (camera) {
-        truth2d = sim::render::trueKeypoints2D(true_R, X_RL[l_cam], K, render_out.frame.depth_left, t);
-        for (int i = 0; i < core::kNumKeypoints; ++i) truth.points[i] = {true_R[i], truth2d.points[i].valid};
+        truth2d =
+            sim::render::trueKeypoints2D(true_R, X_RL[l_cam], K, render_out.frame.depth_left, t);
+        for (int i = 0; i < core::kNumKeypoints; ++i)
+          truth.points[i] = {true_R[i], truth2d.points[i].valid};
       } else {
         for (int i = 0; i < core::kNumKeypoints; ++i) truth.points[i] = {true_R[i], true};
       }
@@ -281,14 +298,16 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
           const bool ok = t - oracle_last_t[i] <= s.obstacle_hold_s;
           out.skeleton.points[i] = {ok ? oracle_last[i] : Eigen::Vector3d::Zero(), ok};
           if (ok && stereo_params.skeleton.obstacle_part[i])
-            out.obstacles.items.push_back({static_cast<core::Keypoint>(i), oracle_last[i], s.obstacle_radius_m, s.valence[i]});
+            out.obstacles.items.push_back({static_cast<core::Keypoint>(i), oracle_last[i],
+                                           s.obstacle_radius_m, s.valence[i]});
         }
       } else {
         core::keypoints::KeypointsInput in;
         in.t = t;
         in.left_bgr = render_out.frame.left;
         core::keypoints::TrueKeypoints2D tk;
-        for (int i = 0; i < core::kNumKeypoints; ++i) tk.points[i] = {truth2d.points[i].uv_px, truth2d.points[i].valid};
+        for (int i = 0; i < core::kNumKeypoints; ++i)
+          tk.points[i] = {truth2d.points[i].uv_px, truth2d.points[i].valid};
         in.truth = tk;
         core::keypoints::KeypointsOutput kout;
         {
@@ -298,16 +317,19 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
           frame_keypoints = seconds(t0, Clock::now());
         }
         kp2d = kout.keypoints;
-        const std::string state = kout.status == core::keypoints::KeypointsStatus::kOk ? "" : "no person in view";
+        const std::string state =
+            kout.status == core::keypoints::KeypointsStatus::kOk ? "" : "no person in view";
         if (state != lost_state) {
-          log.event(t, state.empty() ? "person_found" : "person_lost", state.empty() ? "keypoints found" : state);
+          log.event(t, state.empty() ? "person_found" : "person_lost",
+                    state.empty() ? "keypoints found" : state);
           lost_state = state;
         }
         Timed timed{times.stereo};
         const auto t0 = Clock::now();
         const auto report = stereo->process(render_out.frame, kp2d, out.skeleton, out.obstacles);
         frame_stereo = seconds(t0, Clock::now());
-        if (report.status != core::stereo::FrameStatus::kOk && report.status != core::stereo::FrameStatus::kNoKeypoints)
+        if (report.status != core::stereo::FrameStatus::kOk &&
+            report.status != core::stereo::FrameStatus::kNoKeypoints)
           log.event(t, "no_3d", core::stereo::frameStatusName(report.status));
       }
       log.perceptionErrors().add(out.skeleton, truth, kp2d, truth2d);
@@ -316,7 +338,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         cv::Mat left = render_out.frame.left.clone();
         for (int i = 0; i < core::kNumKeypoints; ++i)
           if (kp2d.points[i].valid)
-            cv::circle(left, cv::Point2d(kp2d.points[i].uv_px.x(), kp2d.points[i].uv_px.y()), 3, cv::Scalar(0, 255, 0), -1);
+            cv::circle(left, cv::Point2d(kp2d.points[i].uv_px.x(), kp2d.points[i].uv_px.y()), 3,
+                       cv::Scalar(0, 255, 0), -1);
         cv::Mat right_panel;
         if (stereo && !stereo->disparity().empty()) {
           cv::Mat d8;
@@ -331,11 +354,12 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         for (int p = 0; p < core::kNumSkinParts; ++p) {
           const double a = std::min(1.0, pps_reading.parts[p].a_pps);
           const int x0 = 8 + 20 * p, h = static_cast<int>(a * (K.height - 40));
-          cv::rectangle(right_panel, cv::Rect(x0, K.height - 20 - h, 14, h),
-                        pps_reading.parts[p].active ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255), -1);
+          cv::rectangle(
+              right_panel, cv::Rect(x0, K.height - 20 - h, 14, h),
+              pps_reading.parts[p].active ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255), -1);
         }
-        cv::putText(left, fmt::format("t = {:.2f} s", t), cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                    cv::Scalar(255, 255, 255), 1);
+        cv::putText(left, fmt::format("t = {:.2f} s", t), cv::Point(6, 16),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1);
         cv::hconcat(left, right_panel, video_frame);
         writer->write(video_frame);
       }
@@ -349,7 +373,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         current_released_at = t;
       }
       if (have_current && t - current_released_at > s.obstacle_hold_s) {
-        log.event(t, "obstacles_dropped", fmt::format("no perception result for {:.3f} s", t - current_released_at));
+        log.event(t, "obstacles_dropped",
+                  fmt::format("no perception result for {:.3f} s", t - current_released_at));
         current = Perceived{};
         have_current = false;
       }
@@ -369,7 +394,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
                            : &controller.step(t, q_chain, std::span<const core::PpsPartReading>());
       }
       for (int j = 0; j < chain.size(); ++j)
-        if (controlled[chain.robot_position_index[j]]) q_target[chain.robot_position_index[j]] = step->q_cmd[j];
+        if (controlled[chain.robot_position_index[j]])
+          q_target[chain.robot_position_index[j]] = step->q_cmd[j];
       world.setPositionTargets(q_target);
       // log: true clearance, safety margins
       {
@@ -377,11 +403,14 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         probe.update(t, X_WL, mannequin.capsules_W());
       }
       Timed timed{times.log};
-      const Eigen::Vector3d hand_p = X_RL[skin_link[1 + (s.control.arm == core::control::Arm::kRight ? 2 : 0)]].translation();
-      const Eigen::Vector3d elbow_p = X_RL[skin_link[s.control.arm == core::control::Arm::kRight ? 2 : 0]].translation();
+      const Eigen::Vector3d hand_p =
+          X_RL[skin_link[1 + (s.control.arm == core::control::Arm::kRight ? 2 : 0)]].translation();
+      const Eigen::Vector3d elbow_p =
+          X_RL[skin_link[s.control.arm == core::control::Arm::kRight ? 2 : 0]].translation();
       const double dt_c = s.control_every * s.physics_dt;
       double speed = 0.0;
-      if (last_hand_p) speed = std::max((hand_p - *last_hand_p).norm(), (elbow_p - *last_elbow_p).norm()) / dt_c;
+      if (last_hand_p)
+        speed = std::max((hand_p - *last_hand_p).norm(), (elbow_p - *last_elbow_p).norm()) / dt_c;
       last_hand_p = hand_p;
       last_elbow_p = elbow_p;
       TickRecord rec;
@@ -414,19 +443,21 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         if (!touching[h]) {
           const std::string* link = world.linkOf(c.other);
           log.event(t, "physics_contact_start",
-                    fmt::format("{} touches {} ({:.4f} m deep)", core::kHumanPartNames[h], link ? *link : "?", c.depth));
+                    fmt::format("{} touches {} ({:.4f} m deep)", core::kHumanPartNames[h],
+                                link ? *link : "?", c.depth));
         }
       }
       for (int h = 0; h < core::kNumHumanParts; ++h)
-        if (touching[h] && !now[h]) log.event(t, "physics_contact_end", std::string(core::kHumanPartNames[h]));
+        if (touching[h] && !now[h])
+          log.event(t, "physics_contact_end", std::string(core::kHumanPartNames[h]));
       touching = now;
       log.tick(rec);
-      timing.write(fmt::format("{:.6f},{:.9f},{:.9f},{:.9f},{:.9f}\n", t, step->solve_time_s, frame_render,
-                               frame_keypoints, frame_stereo));
+      timing.write(fmt::format("{:.6f},{:.9f},{:.9f},{:.9f},{:.9f}\n", t, step->solve_time_s,
+                               frame_render, frame_keypoints, frame_stereo));
       if (!options.quiet && t >= progress_next && isatty(2)) {
         const double wall = seconds(wall_start, Clock::now());
-        std::cerr << fmt::format("\r{}: t = {:.1f} / {:.1f} s, {:.1f}x real time   ", s.name, t, s.duration_s,
-                                 t / std::max(wall, 1e-9))
+        std::cerr << fmt::format("\r{}: t = {:.1f} / {:.1f} s, {:.1f}x real time   ", s.name, t,
+                                 s.duration_s, t / std::max(wall, 1e-9))
                   << std::flush;
         ++progress_next;
       }
@@ -459,14 +490,15 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   out["scenario"] = s.name;
   out["file"] = s.file;
   out["seed"] = s.seed;
-  out["perception"] = s.perception == PerceptionMode::kBlazePose ? "blazepose"
+  out["perception"] = s.perception == PerceptionMode::kBlazePose  ? "blazepose"
                       : s.perception == PerceptionMode::kOracle2D ? "oracle2d"
                                                                   : "oracle";
   for (auto& [key, value] : summary.items()) out[key] = value;
   out["versions"] = {{"ppsbed", PPSBED_VERSION},
                      {"git_revision", PPSBED_GIT_REVISION},
                      {"opencv", CV_VERSION},
-                     {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)}};
+                     {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION,
+                                           EIGEN_MINOR_VERSION)}};
   // Wall-clock figures: the only values that differ between two runs of the same inputs.
   out["real_time_factor"] = result.real_time_factor;
   out["timing"] = {{"wall_time_s", wall},

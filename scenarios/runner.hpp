@@ -21,10 +21,10 @@
 namespace ppsbed::scenarios {
 
 struct RunOptions {
-  std::string out_dir;   // the run folder (created; must not exist unless force)
-  bool force = false;    // replace an existing folder's files
-  bool video = false;    // also write video.mp4 (overrides output.video)
-  bool quiet = false;    // no progress line on stderr
+  std::string out_dir;  // the run folder (created; must not exist unless force)
+  bool force = false;   // replace an existing folder's files
+  bool video = false;   // also write video.mp4 (overrides output.video)
+  bool quiet = false;   // no progress line on stderr
 };
 
 // Wall-clock time per stage over the run (s), for the README and closing notes.

@@ -44,8 +44,9 @@ cfg::NodePtr controlSchema() {
       node->description = "avoidance gains (V_C, damping, activation threshold)";
     }
   copy->fields.insert(copy->fields.begin(),
-                      {"avoidance", Bool(true, "reshape the velocity bounds from the PPS (false: the "
-                                               "same run with the bounds never reshaped)")});
+                      {"avoidance", Bool(true,
+                                         "reshape the velocity bounds from the PPS (false: the "
+                                         "same run with the bounds never reshaped)")});
   return copy;
 }
 
@@ -61,14 +62,19 @@ cfg::NodePtr scenarioSchema() {
       {"description", String("", "what the scenario shows")},
       {"duration_s", Double(10.0, "simulated time (s)", 0.0, 3600.0)},
       {"seed", Int(1, "seed of every random stream of the run", 0, 4294967295.0)},
-      {"rates", Map({{"physics_hz", Double(1000.0, "physics step rate (Hz)", 100.0, 10000.0)},
-                     {"control_hz", Double(50.0, "control and PPS rate (Hz); must divide physics_hz", 1.0, 1000.0)},
-                     {"camera_hz", Double(30.0, "camera frame rate (Hz)", 1.0, 240.0)}})},
+      {"rates",
+       Map({{"physics_hz", Double(1000.0, "physics step rate (Hz)", 100.0, 10000.0)},
+            {"control_hz",
+             Double(50.0, "control and PPS rate (Hz); must divide physics_hz", 1.0, 1000.0)},
+            {"camera_hz", Double(30.0, "camera frame rate (Hz)", 1.0, 240.0)}})},
       {"robot",
-       Map({{"urdf", String("", "robot URDF (empty: the repository's models/icub/icub_upper_body.urdf)")},
-            {"position", Vector({0.0, 0.0, 0.6}, "X_WR: the root frame's origin in the world (m)", 3)},
+       Map({{"urdf",
+             String("", "robot URDF (empty: the repository's models/icub/icub_upper_body.urdf)")},
+            {"position",
+             Vector({0.0, 0.0, 0.6}, "X_WR: the root frame's origin in the world (m)", 3)},
             {"initial_joints_deg", OpenMap(Double(0.0, "joint value (deg)"),
-                                           "start configuration by URDF joint name; unnamed joints at 0 (clamped to limits)")},
+                                           "start configuration by URDF joint name; unnamed joints "
+                                           "at 0 (clamped to limits)")},
             {"head", Map({{"neck_pitch_deg", Double(0.0, "neck pitch (deg)")},
                           {"neck_roll_deg", Double(0.0, "neck roll (deg)")},
                           {"neck_yaw_deg", Double(0.0, "neck yaw (deg)")},
@@ -78,37 +84,45 @@ cfg::NodePtr scenarioSchema() {
                          "fixed gaze of the run")}})},
       {"human", sim::human::humanSchema()},
       {"perception",
-       Map({{"keypoints", String("blazepose", "blazepose (render → network → stereo), oracle2d (true 2D "
-                                              "keypoints → stereo) or oracle (true 3D keypoints, no rendering)",
+       Map({{"keypoints", String("blazepose",
+                                 "blazepose (render → network → stereo), oracle2d (true 2D "
+                                 "keypoints → stereo) or oracle (true 3D keypoints, no rendering)",
                                  {"blazepose", "oracle2d", "oracle"})},
             {"latency_s", Double(0.033, "perception latency in sim time (s)", 0.0, 2.0)},
             {"valence", keypointValenceMap()},
             {"obstacle_radius_m", Double(0.035, "radius of every obstacle sphere (m)", 0.0, 0.5)},
-            {"hold_s", Double(0.2, "keep the last obstacles this long without new input (s)", 0.0, 10.0)},
-            {"oracle", Map({{"noise_m", Double(0.0, "σ of the Gaussian 3D noise per axis (m)", 0.0, 1.0)},
-                            {"dropout", Double(0.0, "probability that a keypoint is missed in a frame", 0.0, 1.0)}},
-                           "the oracle backend (true 3D keypoints)")},
+            {"hold_s",
+             Double(0.2, "keep the last obstacles this long without new input (s)", 0.0, 10.0)},
+            {"oracle",
+             Map({{"noise_m", Double(0.0, "σ of the Gaussian 3D noise per axis (m)", 0.0, 1.0)},
+                  {"dropout",
+                   Double(0.0, "probability that a keypoint is missed in a frame", 0.0, 1.0)}},
+                 "the oracle backend (true 3D keypoints)")},
             {"pose", without(core::keypoints::keypointsSchema(), {"backend", "latency_s"})},
             {"stereo", core::stereo::stereoSchema()}})},
-      {"render", Map({{"width", Int(320, "image width (px)", 16, 4096)},
-                      {"height", Int(240, "image height (px)", 16, 4096)},
-                      {"fx", Double(257.34, "focal length (px)", 1.0, 1e5)},
-                      {"fy", Double(257.34, "focal length (px)", 1.0, 1e5)},
-                      {"cx", Double(160.0, "principal point (px)")},
-                      {"cy", Double(120.0, "principal point (px)")},
-                      {"table", Bool(true, "a table between robot and human")},
-                      {"table_height", Double(0.75, "table top height above the floor (m)", 0.1, 2.0)},
-                      {"table_centre", Vector({-0.55, 0.0}, "table centre (x, y) in the world (m)", 2)},
-                      {"table_size", Vector({0.40, 1.0}, "table depth (x) and width (y) (m)", 2)}})},
+      {"render",
+       Map({{"width", Int(320, "image width (px)", 16, 4096)},
+            {"height", Int(240, "image height (px)", 16, 4096)},
+            {"fx", Double(257.34, "focal length (px)", 1.0, 1e5)},
+            {"fy", Double(257.34, "focal length (px)", 1.0, 1e5)},
+            {"cx", Double(160.0, "principal point (px)")},
+            {"cy", Double(120.0, "principal point (px)")},
+            {"table", Bool(true, "a table between robot and human")},
+            {"table_height", Double(0.75, "table top height above the floor (m)", 0.1, 2.0)},
+            {"table_centre", Vector({-0.55, 0.0}, "table centre (x, y) in the world (m)", 2)},
+            {"table_size", Vector({0.40, 1.0}, "table depth (x) and width (y) (m)", 2)}})},
       {"pps", core::pps::ppsConfigSchema()},
       {"control", controlSchema()},
       {"safety",
        Map({{"human_speed", Double(1.6, "v_h, human approach speed (m/s; ISO 13855)", 0.0, 10.0)},
             {"reaction_time", Double(0.1, "T_r, sensing and reaction time (s)", 0.0, 10.0)},
             {"stopping_time", Double(0.3, "T_s, robot stopping time (s)", 0.0, 10.0)},
-            {"detection_capability", Double(0.040, "d, detection capability (m); C = 8 (d − 0.014)", 0.014, 0.040)},
-            {"sensing_uncertainty", Double(0.035, "Z_d, position uncertainty of the human (m)", 0.0, 1.0)},
-            {"robot_uncertainty", Double(0.010, "Z_r, position uncertainty of the robot (m)", 0.0, 1.0)}},
+            {"detection_capability",
+             Double(0.040, "d, detection capability (m); C = 8 (d − 0.014)", 0.014, 0.040)},
+            {"sensing_uncertainty",
+             Double(0.035, "Z_d, position uncertainty of the human (m)", 0.0, 1.0)},
+            {"robot_uncertainty",
+             Double(0.010, "Z_r, position uncertainty of the robot (m)", 0.0, 1.0)}},
            "ISO/TS 15066 speed-and-separation monitoring")},
       {"output", Map({{"video", Bool(false, "write video.mp4 of the left camera with overlays")}})},
   });
@@ -120,7 +134,8 @@ YAML::Node section(const Scenario& s, const std::string& dotted_key) {
   std::size_t start = 0;
   while (start <= dotted_key.size()) {
     const auto dot = dotted_key.find('.', start);
-    const std::string key = dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string key =
+        dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     n.reset(n[key]);
     if (dot == std::string::npos) break;
     start = dot + 1;
@@ -172,12 +187,13 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     s.initial_joints[kv.first.as<std::string>()] = kv.second.as<double>() * kDeg;
   const YAML::Node head = robot["head"];
   int i = 0;
-  for (const char* k : {"neck_pitch_deg", "neck_roll_deg", "neck_yaw_deg", "eyes_tilt_deg", "version_deg", "vergence_deg"})
+  for (const char* k : {"neck_pitch_deg", "neck_roll_deg", "neck_yaw_deg", "eyes_tilt_deg",
+                        "version_deg", "vergence_deg"})
     s.head[i++] = head[k].as<double>() * kDeg;
 
   const YAML::Node perception = r["perception"];
   const std::string mode = perception["keypoints"].as<std::string>();
-  s.perception = mode == "blazepose" ? PerceptionMode::kBlazePose
+  s.perception = mode == "blazepose"  ? PerceptionMode::kBlazePose
                  : mode == "oracle2d" ? PerceptionMode::kOracle2D
                                       : PerceptionMode::kOracle;
   s.latency_s = perception["latency_s"].as<double>();
@@ -207,7 +223,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   control.remove("avoidance_params");
   s.control = core::control::controllerParamsFromYaml(control, path, "control");
   if (std::abs(s.control.T_S - s.control_every * s.physics_dt) > 1e-9)
-    fail("control.T_S", "must equal 1 / rates.control_hz (" + std::to_string(s.control_every * s.physics_dt) + " s)");
+    fail("control.T_S", "must equal 1 / rates.control_hz (" +
+                            std::to_string(s.control_every * s.physics_dt) + " s)");
 
   const YAML::Node safety = r["safety"];
   s.safety.human_speed = safety["human_speed"].as<double>();

@@ -21,26 +21,26 @@ enum class PerceptionMode { kBlazePose, kOracle2D, kOracle };
 
 // The `safety:` section: ISO/TS 15066 speed-and-separation monitoring terms.
 struct SafetyParams {
-  double human_speed = 1.6;          // v_h (m/s), ISO 13855 beyond 0.5 m
-  double reaction_time = 0.1;        // T_r (s): sensing + processing
-  double stopping_time = 0.3;        // T_s (s)
+  double human_speed = 1.6;             // v_h (m/s), ISO 13855 beyond 0.5 m
+  double reaction_time = 0.1;           // T_r (s): sensing + processing
+  double stopping_time = 0.3;           // T_s (s)
   double detection_capability = 0.040;  // d (m): intrusion C = 8 (d − 14 mm)
   double sensing_uncertainty = 0.035;   // Z_d (m)
   double robot_uncertainty = 0.010;     // Z_r (m)
 };
 
 struct Scenario {
-  std::string file;       // the scenario file (for messages)
-  std::string base_dir;   // its folder (relative paths)
-  YAML::Node resolved;    // the full resolved document (written as config.yaml)
+  std::string file;      // the scenario file (for messages)
+  std::string base_dir;  // its folder (relative paths)
+  YAML::Node resolved;   // the full resolved document (written as config.yaml)
 
   std::string name;
   double duration_s = 10.0;
   std::uint64_t seed = 1;
-  double physics_dt = 0.001;    // s
-  int control_every = 20;       // physics steps per control period
-  int camera_every = 33;        // physics steps per camera frame (≈ 30 Hz)
-  double latency_s = 0.033;     // perception latency in sim time
+  double physics_dt = 0.001;  // s
+  int control_every = 20;     // physics steps per control period
+  int camera_every = 33;      // physics steps per camera frame (≈ 30 Hz)
+  double latency_s = 0.033;   // perception latency in sim time
 
   std::string urdf_path;
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
@@ -49,12 +49,12 @@ struct Scenario {
 
   PerceptionMode perception = PerceptionMode::kOracle;
   std::array<double, core::kNumKeypoints> valence{};  // θ per keypoint
-  double oracle_noise_m = 0.0;    // oracle: σ of the 3D noise per axis (m)
-  double oracle_dropout = 0.0;    // oracle: probability a keypoint is missed in a frame
+  double oracle_noise_m = 0.0;                        // oracle: σ of the 3D noise per axis (m)
+  double oracle_dropout = 0.0;  // oracle: probability a keypoint is missed in a frame
   double obstacle_radius_m = 0.035;
-  double obstacle_hold_s = 0.2;   // keep the last obstacles this long without new input
+  double obstacle_hold_s = 0.2;  // keep the last obstacles this long without new input
 
-  bool avoidance = true;          // control.avoidance
+  bool avoidance = true;  // control.avoidance
   core::control::ControllerParams control;
   SafetyParams safety;
   bool video = false;

@@ -11,12 +11,18 @@ namespace {
 
 std::string kindName(const Node& n) {
   switch (n.kind) {
-    case Kind::kMap: return "a map";
-    case Kind::kList: return "a list";
-    case Kind::kDouble: return "a number";
-    case Kind::kInt: return "an integer";
-    case Kind::kBool: return "true or false";
-    case Kind::kString: return "a string";
+    case Kind::kMap:
+      return "a map";
+    case Kind::kList:
+      return "a list";
+    case Kind::kDouble:
+      return "a number";
+    case Kind::kInt:
+      return "an integer";
+    case Kind::kBool:
+      return "true or false";
+    case Kind::kString:
+      return "a string";
     case Kind::kVector:
       return n.vector_size > 0 ? "a list of " + std::to_string(n.vector_size) + " numbers"
                                : "a list of numbers";
@@ -51,9 +57,11 @@ double parseNumber(const YAML::Node& v, const Node& n, const std::string& file,
   }
   if (!std::isfinite(x)) fail(file, path, "expected a finite number, got " + show(v));
   if (n.min && x < *n.min)
-    fail(file, path, "value " + show(v) + " is below the minimum " + YAML::Dump(YAML::Node(*n.min)));
+    fail(file, path,
+         "value " + show(v) + " is below the minimum " + YAML::Dump(YAML::Node(*n.min)));
   if (n.max && x > *n.max)
-    fail(file, path, "value " + show(v) + " is above the maximum " + YAML::Dump(YAML::Node(*n.max)));
+    fail(file, path,
+         "value " + show(v) + " is above the maximum " + YAML::Dump(YAML::Node(*n.max)));
   return x;
 }
 
@@ -79,12 +87,14 @@ YAML::Node resolveNode(const Node& n, const YAML::Node& v, const std::string& fi
           const std::string key = kv.first.as<std::string>();
           if (std::find(names.begin(), names.end(), key) == names.end()) {
             std::string msg = "unknown key";
-            if (auto m = closestMatch(key, names)) msg += " (did you mean '" + *m + "'?)";
-            else msg += "; expected one of: " + [&] {
-              std::string s;
-              for (const auto& nm : names) s += (s.empty() ? "" : ", ") + nm;
-              return s;
-            }();
+            if (auto m = closestMatch(key, names))
+              msg += " (did you mean '" + *m + "'?)";
+            else
+              msg += "; expected one of: " + [&] {
+                std::string s;
+                for (const auto& nm : names) s += (s.empty() ? "" : ", ") + nm;
+                return s;
+              }();
             fail(file, join(path, key), msg);
           }
         }
@@ -106,7 +116,8 @@ YAML::Node resolveNode(const Node& n, const YAML::Node& v, const std::string& fi
         out.push_back(resolveNode(*n.item, v[i], file, join(path, std::to_string(i))));
       return out;
     }
-    default: break;
+    default:
+      break;
   }
   if (!given) {
     if (n.required) fail(file, path, "is required: " + kindName(n) + " (" + n.description + ")");
@@ -114,7 +125,8 @@ YAML::Node resolveNode(const Node& n, const YAML::Node& v, const std::string& fi
     return YAML::Clone(*n.default_value);
   }
   switch (n.kind) {
-    case Kind::kDouble: return YAML::Node(parseNumber(v, n, file, path));
+    case Kind::kDouble:
+      return YAML::Node(parseNumber(v, n, file, path));
     case Kind::kInt: {
       double x = parseNumber(v, n, file, path);
       if (std::floor(x) != x) fail(file, path, "expected an integer, got " + show(v));
@@ -130,7 +142,8 @@ YAML::Node resolveNode(const Node& n, const YAML::Node& v, const std::string& fi
     case Kind::kString: {
       if (!v.IsScalar()) fail(file, path, "expected a string, got " + show(v));
       std::string s = v.as<std::string>();
-      if (!n.choices.empty() && std::find(n.choices.begin(), n.choices.end(), s) == n.choices.end()) {
+      if (!n.choices.empty() &&
+          std::find(n.choices.begin(), n.choices.end(), s) == n.choices.end()) {
         std::string msg = "value '" + s + "' is not one of: ";
         for (std::size_t i = 0; i < n.choices.size(); ++i) msg += (i ? ", " : "") + n.choices[i];
         if (auto m = closestMatch(s, n.choices)) msg += " (did you mean '" + *m + "'?)";
@@ -150,7 +163,8 @@ YAML::Node resolveNode(const Node& n, const YAML::Node& v, const std::string& fi
         out.push_back(parseNumber(v[i], elem, file, join(path, std::to_string(i))));
       return out;
     }
-    default: break;
+    default:
+      break;
   }
   return YAML::Node();
 }
@@ -203,8 +217,8 @@ NodePtr List(NodePtr item, std::string description, bool required) {
   n->required = required;
   return n;
 }
-static NodePtr scalar(Kind k, std::optional<YAML::Node> def, std::string d, std::optional<double> lo,
-                      std::optional<double> hi) {
+static NodePtr scalar(Kind k, std::optional<YAML::Node> def, std::string d,
+                      std::optional<double> lo, std::optional<double> hi) {
   auto n = std::make_shared<Node>();
   n->kind = k;
   n->default_value = std::move(def);
@@ -314,8 +328,8 @@ YAML::Node loadFile(const std::string& path) {
   try {
     return YAML::Load(in);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
+    throw ConfigError(path + ": line " + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
 }
 

@@ -30,14 +30,14 @@ enum class Kind { kMap, kList, kDouble, kInt, kBool, kString, kVector };
 struct Node {
   Kind kind = Kind::kString;
   std::string description;
-  std::optional<YAML::Node> default_value;   // scalars / vectors; maps fill their fields
-  bool required = false;                     // no default: the key must be given
-  std::optional<double> min, max;            // kDouble, kInt, and every element of kVector
-  int vector_size = -1;                      // kVector: exact size (or -1: any size)
-  std::vector<std::string> choices;          // kString: allowed values (empty: any)
+  std::optional<YAML::Node> default_value;  // scalars / vectors; maps fill their fields
+  bool required = false;                    // no default: the key must be given
+  std::optional<double> min, max;           // kDouble, kInt, and every element of kVector
+  int vector_size = -1;                     // kVector: exact size (or -1: any size)
+  std::vector<std::string> choices;         // kString: allowed values (empty: any)
   std::vector<std::pair<std::string, std::shared_ptr<Node>>> fields;  // kMap, in order
-  bool open_map = false;                     // kMap: any key allowed, each with `item`
-  std::shared_ptr<Node> item;                // kList element, or open-map value
+  bool open_map = false;       // kMap: any key allowed, each with `item`
+  std::shared_ptr<Node> item;  // kList element, or open-map value
 };
 using NodePtr = std::shared_ptr<Node>;
 

@@ -54,8 +54,9 @@ ChainModel makeChain(const RobotModel& robot, const std::string& base, const std
 void forwardKinematics(const ChainModel& chain, ChainState& state, const Eigen::VectorXd& q) {
   const int n = chain.size();
   if (q.size() != n)
-    throw std::invalid_argument("forwardKinematics: chain " + chain.base_frame + "->" + chain.tip_frame +
-                                " has " + std::to_string(n) + " joints, q has " + std::to_string(q.size()));
+    throw std::invalid_argument("forwardKinematics: chain " + chain.base_frame + "->" +
+                                chain.tip_frame + " has " + std::to_string(n) + " joints, q has " +
+                                std::to_string(q.size()));
   if (state.q.size() != n) state.q.resize(n);
   if (static_cast<int>(state.X_BJ.size()) != n) state.X_BJ.resize(n);
   state.q = q;

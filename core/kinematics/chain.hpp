@@ -22,14 +22,15 @@ using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 struct ChainModel {
   std::string base_frame, tip_frame;
-  std::vector<std::string> joint_names;      // n revolute joints, base to tip
-  std::vector<int> robot_position_index;     // each joint's index in the robot's full q
+  std::vector<std::string> joint_names;   // n revolute joints, base to tip
+  std::vector<int> robot_position_index;  // each joint's index in the robot's full q
   // X_prev_joint[j]: joint j's frame (at q_j = 0) in the frame after joint j−1 (or B for j=0).
   std::vector<Eigen::Isometry3d> X_prev_joint;
-  std::vector<Eigen::Vector3d> axis;         // joint axis in its own joint frame (unit)
-  Eigen::Isometry3d X_last_tip = Eigen::Isometry3d::Identity();  // T in the frame after the last joint
-  Eigen::VectorXd lower, upper;              // rad
-  Eigen::VectorXd velocity_limit;            // rad/s
+  std::vector<Eigen::Vector3d> axis;  // joint axis in its own joint frame (unit)
+  Eigen::Isometry3d X_last_tip =
+      Eigen::Isometry3d::Identity();  // T in the frame after the last joint
+  Eigen::VectorXd lower, upper;       // rad
+  Eigen::VectorXd velocity_limit;     // rad/s
 
   int size() const { return static_cast<int>(joint_names.size()); }
 };
@@ -39,8 +40,8 @@ struct ChainModel {
 ChainModel makeChain(const RobotModel& robot, const std::string& base, const std::string& tip);
 
 struct ChainState {
-  Eigen::VectorXd q;                       // n, rad; set by forwardKinematics
-  std::vector<Eigen::Isometry3d> X_BJ;     // n: frame after joint j (rotated by q_j), in B
+  Eigen::VectorXd q;                    // n, rad; set by forwardKinematics
+  std::vector<Eigen::Isometry3d> X_BJ;  // n: frame after joint j (rotated by q_j), in B
   Eigen::Isometry3d X_BT = Eigen::Isometry3d::Identity();  // tip frame in B
 
   explicit ChainState(const ChainModel& chain)

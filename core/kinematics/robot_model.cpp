@@ -39,11 +39,13 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   return X;
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& element, const std::string& what) {
+[[noreturn]] void fail(const std::string& source, const std::string& element,
+                       const std::string& what) {
   throw ModelError(source + ": " + element + ": " + what);
 }
 
-void requireFinite(const std::string& source, const std::string& element, std::initializer_list<double> xs) {
+void requireFinite(const std::string& source, const std::string& element,
+                   std::initializer_list<double> xs) {
   for (double x : xs)
     if (!std::isfinite(x)) fail(source, element, "non-finite number (expected finite values)");
 }
@@ -89,7 +91,9 @@ Geometry convertGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& ori
       std::string f = m->filename;
       if (f.rfind("file://", 0) == 0) f = f.substr(7);
       if (f.rfind("package://", 0) == 0)
-        fail(source, element, "mesh '" + f + "': package:// URIs are not supported (use a path relative to the URDF)");
+        fail(source, element,
+             "mesh '" + f +
+                 "': package:// URIs are not supported (use a path relative to the URDF)");
       std::filesystem::path p(f);
       if (p.is_relative()) p = std::filesystem::path(mesh_dir) / p;
       if (!std::filesystem::exists(p))
@@ -127,7 +131,8 @@ std::vector<std::string> RobotModel::positionNames() const {
   return names;
 }
 
-RobotModel loadUrdfString(const std::string& xml, const std::string& source, const std::string& mesh_dir) {
+RobotModel loadUrdfString(const std::string& xml, const std::string& source,
+                          const std::string& mesh_dir) {
   urdf::ModelInterfaceSharedPtr urdf;
   CollectingHandler handler;
   {
@@ -138,7 +143,8 @@ RobotModel loadUrdfString(const std::string& xml, const std::string& source, con
   }
   if (!urdf) {
     std::string why = handler.messages.empty() ? "not a valid URDF" : handler.messages.front();
-    for (std::size_t i = 1; i < handler.messages.size() && i < 3; ++i) why += "; " + handler.messages[i];
+    for (std::size_t i = 1; i < handler.messages.size() && i < 3; ++i)
+      why += "; " + handler.messages[i];
     throw ModelError(source + ": cannot parse URDF: " + why);
   }
   RobotModel model;
@@ -148,81 +154,93 @@ RobotModel loadUrdfString(const std::string& xml, const std::string& source, con
   if (!root) throw ModelError(source + ": URDF has no root link");
 
   // Depth-first walk from the root, children in joint-name order (urdfdom keeps them sorted).
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> walk = [&](const urdf::LinkConstSharedPtr& ul,
-                                                                       int parent_joint) {
-    const int li = static_cast<int>(model.links.size());
-    model.links.push_back({});
-    Link& link = model.links.back();
-    link.name = ul->name;
-    link.parent_joint = parent_joint;
-    const std::string el = "link '" + ul->name + "'";
-    if (ul->inertial) {
-      requireFinitePose(source, el + " <inertial>", ul->inertial->origin);
-      requireFinite(source, el + " <inertial>",
-                    {ul->inertial->mass, ul->inertial->ixx, ul->inertial->ixy, ul->inertial->ixz,
-                     ul->inertial->iyy, ul->inertial->iyz, ul->inertial->izz});
-      link.inertial.mass = ul->inertial->mass;
-      link.inertial.X_LI = toIsometry(ul->inertial->origin);
-      const auto& in = *ul->inertial;
-      link.inertial.I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    }
-    for (const auto& v : ul->visual_array) {
-      Geometry g = convertGeometry(v->geometry, v->origin, source, el + " <visual>", mesh_dir);
-      if (v->material) g.rgba = Eigen::Vector4d(v->material->color.r, v->material->color.g,
-                                                v->material->color.b, v->material->color.a);
-      model.links[li].visuals.push_back(g);
-    }
-    for (const auto& c : ul->collision_array)
-      model.links[li].collisions.push_back(
-          convertGeometry(c->geometry, c->origin, source, el + " <collision>", mesh_dir));
-
-    std::vector<urdf::JointSharedPtr> children = ul->child_joints;
-    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
-    for (const auto& uj : children) {
-      const std::string jel = "joint '" + uj->name + "'";
-      Joint joint;
-      joint.name = uj->name;
-      joint.parent_link = li;
-      requireFinitePose(source, jel, uj->parent_to_joint_origin_transform);
-      joint.X_PJ = toIsometry(uj->parent_to_joint_origin_transform);
-      switch (uj->type) {
-        case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
-        case urdf::Joint::REVOLUTE: {
-          joint.type = JointType::kRevolute;
-          if (!uj->limits) fail(source, jel, "revolute joint without <limit> (expected lower, upper, velocity)");
-          requireFinite(source, jel + " <limit>", {uj->limits->lower, uj->limits->upper, uj->limits->velocity});
-          if (!(uj->limits->lower < uj->limits->upper))
-            fail(source, jel + " <limit>", "lower limit must be below the upper limit");
-          joint.lower = uj->limits->lower;
-          joint.upper = uj->limits->upper;
-          joint.velocity_limit = uj->limits->velocity;
-          joint.effort_limit = uj->limits->effort;
-          Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-          requireFinite(source, jel + " <axis>", {axis.x(), axis.y(), axis.z()});
-          if (axis.norm() < 1e-9) fail(source, jel + " <axis>", "zero axis (expected a unit vector)");
-          joint.axis_J = axis.normalized();
-          break;
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> walk =
+      [&](const urdf::LinkConstSharedPtr& ul, int parent_joint) {
+        const int li = static_cast<int>(model.links.size());
+        model.links.push_back({});
+        Link& link = model.links.back();
+        link.name = ul->name;
+        link.parent_joint = parent_joint;
+        const std::string el = "link '" + ul->name + "'";
+        if (ul->inertial) {
+          requireFinitePose(source, el + " <inertial>", ul->inertial->origin);
+          requireFinite(
+              source, el + " <inertial>",
+              {ul->inertial->mass, ul->inertial->ixx, ul->inertial->ixy, ul->inertial->ixz,
+               ul->inertial->iyy, ul->inertial->iyz, ul->inertial->izz});
+          link.inertial.mass = ul->inertial->mass;
+          link.inertial.X_LI = toIsometry(ul->inertial->origin);
+          const auto& in = *ul->inertial;
+          link.inertial.I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz,
+              in.izz;
         }
-        default:
-          fail(source, jel, "unsupported joint type (ppsbed supports revolute and fixed joints)");
-      }
-      const int ji = static_cast<int>(model.joints.size());
-      if (joint.type == JointType::kRevolute) {
-        joint.movable_index = static_cast<int>(model.movable.size());
-        model.movable.push_back(ji);
-      }
-      model.joints.push_back(joint);
-      model.links[li].child_joints.push_back(ji);
-      auto child = urdf->getLink(uj->child_link_name);
-      if (!child) fail(source, jel, "child link '" + uj->child_link_name + "' does not exist");
-      model.joints[ji].child_link = static_cast<int>(model.links.size());
-      walk(child, ji);
-    }
-  };
+        for (const auto& v : ul->visual_array) {
+          Geometry g = convertGeometry(v->geometry, v->origin, source, el + " <visual>", mesh_dir);
+          if (v->material)
+            g.rgba = Eigen::Vector4d(v->material->color.r, v->material->color.g,
+                                     v->material->color.b, v->material->color.a);
+          model.links[li].visuals.push_back(g);
+        }
+        for (const auto& c : ul->collision_array)
+          model.links[li].collisions.push_back(
+              convertGeometry(c->geometry, c->origin, source, el + " <collision>", mesh_dir));
+
+        std::vector<urdf::JointSharedPtr> children = ul->child_joints;
+        std::sort(children.begin(), children.end(),
+                  [](const auto& a, const auto& b) { return a->name < b->name; });
+        for (const auto& uj : children) {
+          const std::string jel = "joint '" + uj->name + "'";
+          Joint joint;
+          joint.name = uj->name;
+          joint.parent_link = li;
+          requireFinitePose(source, jel, uj->parent_to_joint_origin_transform);
+          joint.X_PJ = toIsometry(uj->parent_to_joint_origin_transform);
+          switch (uj->type) {
+            case urdf::Joint::FIXED:
+              joint.type = JointType::kFixed;
+              break;
+            case urdf::Joint::REVOLUTE: {
+              joint.type = JointType::kRevolute;
+              if (!uj->limits)
+                fail(source, jel,
+                     "revolute joint without <limit> (expected lower, upper, velocity)");
+              requireFinite(source, jel + " <limit>",
+                            {uj->limits->lower, uj->limits->upper, uj->limits->velocity});
+              if (!(uj->limits->lower < uj->limits->upper))
+                fail(source, jel + " <limit>", "lower limit must be below the upper limit");
+              joint.lower = uj->limits->lower;
+              joint.upper = uj->limits->upper;
+              joint.velocity_limit = uj->limits->velocity;
+              joint.effort_limit = uj->limits->effort;
+              Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+              requireFinite(source, jel + " <axis>", {axis.x(), axis.y(), axis.z()});
+              if (axis.norm() < 1e-9)
+                fail(source, jel + " <axis>", "zero axis (expected a unit vector)");
+              joint.axis_J = axis.normalized();
+              break;
+            }
+            default:
+              fail(source, jel,
+                   "unsupported joint type (ppsbed supports revolute and fixed joints)");
+          }
+          const int ji = static_cast<int>(model.joints.size());
+          if (joint.type == JointType::kRevolute) {
+            joint.movable_index = static_cast<int>(model.movable.size());
+            model.movable.push_back(ji);
+          }
+          model.joints.push_back(joint);
+          model.links[li].child_joints.push_back(ji);
+          auto child = urdf->getLink(uj->child_link_name);
+          if (!child) fail(source, jel, "child link '" + uj->child_link_name + "' does not exist");
+          model.joints[ji].child_link = static_cast<int>(model.links.size());
+          walk(child, ji);
+        }
+      };
   walk(root, -1);
   if (model.links.size() != urdf->links_.size())
     throw ModelError(source + ": " + std::to_string(urdf->links_.size() - model.links.size()) +
-                     " link(s) are not connected to the root '" + root->name + "' (expected one tree)");
+                     " link(s) are not connected to the root '" + root->name +
+                     "' (expected one tree)");
   return model;
 }
 
@@ -235,7 +253,8 @@ RobotModel loadUrdfFile(const std::string& path) {
   return loadUrdfString(ss.str(), path, dir.empty() ? "." : dir);
 }
 
-void linkPoses(const RobotModel& model, const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& X_RL) {
+void linkPoses(const RobotModel& model, const Eigen::VectorXd& q,
+               std::vector<Eigen::Isometry3d>& X_RL) {
   if (q.size() != model.numPositions())
     throw std::invalid_argument("linkPoses: configuration has " + std::to_string(q.size()) +
                                 " entries, the model " + std::to_string(model.numPositions()));

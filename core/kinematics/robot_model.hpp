@@ -23,15 +23,16 @@ class ModelError : public std::runtime_error {
 };
 
 struct Inertial {
-  double mass = 0.0;                                        // kg
-  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();   // inertial frame in link frame
-  Eigen::Matrix3d I_I = Eigen::Matrix3d::Zero();            // inertia about the COM, in I (kg m²)
+  double mass = 0.0;                                       // kg
+  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();  // inertial frame in link frame
+  Eigen::Matrix3d I_I = Eigen::Matrix3d::Zero();           // inertia about the COM, in I (kg m²)
 };
 
 enum class GeometryType { kBox, kCylinder, kSphere, kMesh };
 struct Geometry {
   GeometryType type = GeometryType::kBox;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents; cylinder: (r, r, length) along z; sphere: (r, r, r)
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents; cylinder: (r, r, length)
+                                                   // along z; sphere: (r, r, r)
   std::string mesh_path;                           // absolute path for meshes
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // geometry frame in link frame
@@ -40,7 +41,7 @@ struct Geometry {
 
 struct Link {
   std::string name;
-  int parent_joint = -1;         // index into RobotModel::joints, −1 for the root
+  int parent_joint = -1;  // index into RobotModel::joints, −1 for the root
   std::vector<int> child_joints;
   Inertial inertial;
   std::vector<Geometry> visuals;
@@ -55,18 +56,18 @@ struct Joint {
   int child_link = -1;
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // joint frame in parent link frame
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();       // unit, in the joint frame
-  double lower = 0.0, upper = 0.0;   // rad
-  double velocity_limit = 0.0;       // rad/s
-  double effort_limit = 0.0;         // N m
-  int movable_index = -1;            // position in the full configuration, −1 if fixed
+  double lower = 0.0, upper = 0.0;                         // rad
+  double velocity_limit = 0.0;                             // rad/s
+  double effort_limit = 0.0;                               // N m
+  int movable_index = -1;  // position in the full configuration, −1 if fixed
 };
 
 struct RobotModel {
   std::string name;
-  std::string source;          // file it was read from (for messages)
-  std::vector<Link> links;     // links[0] is the root
-  std::vector<Joint> joints;   // depth-first order
-  std::vector<int> movable;    // joint indices of the revolute joints (configuration order)
+  std::string source;         // file it was read from (for messages)
+  std::vector<Link> links;    // links[0] is the root
+  std::vector<Joint> joints;  // depth-first order
+  std::vector<int> movable;   // joint indices of the revolute joints (configuration order)
 
   int numPositions() const { return static_cast<int>(movable.size()); }
   // Index of a link/joint by name; throws ModelError naming the model and the name.

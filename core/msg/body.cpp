@@ -9,7 +9,13 @@ std::optional<E> lookup(const std::array<std::string_view, N>& names, std::strin
   return std::nullopt;
 }
 }  // namespace
-std::optional<Keypoint> keypointFromName(std::string_view n) { return lookup<Keypoint>(kKeypointNames, n); }
-std::optional<HumanPart> humanPartFromName(std::string_view n) { return lookup<HumanPart>(kHumanPartNames, n); }
-std::optional<SkinPart> skinPartFromName(std::string_view n) { return lookup<SkinPart>(kSkinPartNames, n); }
+std::optional<Keypoint> keypointFromName(std::string_view n) {
+  return lookup<Keypoint>(kKeypointNames, n);
+}
+std::optional<HumanPart> humanPartFromName(std::string_view n) {
+  return lookup<HumanPart>(kHumanPartNames, n);
+}
+std::optional<SkinPart> skinPartFromName(std::string_view n) {
+  return lookup<SkinPart>(kSkinPartNames, n);
+}
 }  // namespace ppsbed::core

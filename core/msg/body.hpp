@@ -27,7 +27,7 @@ enum class Keypoint : int {
 };
 inline constexpr int kNumKeypoints = 13;
 inline constexpr std::array<std::string_view, kNumKeypoints> kKeypointNames = {
-    "head",  "l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_hand",  "r_hand",
+    "head",  "l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_hand", "r_hand",
     "l_hip", "r_hip",      "l_knee",     "r_knee",  "l_ankle", "r_ankle"};
 inline constexpr std::string_view keypointName(Keypoint k) {
   return kKeypointNames[static_cast<int>(k)];
@@ -52,8 +52,8 @@ enum class HumanPart : int {
 };
 inline constexpr int kNumHumanParts = 13;
 inline constexpr std::array<std::string_view, kNumHumanParts> kHumanPartNames = {
-    "head",      "neck",      "torso",  "l_upper_arm", "r_upper_arm", "l_forearm", "r_forearm",
-    "l_hand",    "r_hand",    "l_thigh", "r_thigh",    "l_shank",     "r_shank"};
+    "head",   "neck",   "torso",   "l_upper_arm", "r_upper_arm", "l_forearm", "r_forearm",
+    "l_hand", "r_hand", "l_thigh", "r_thigh",     "l_shank",     "r_shank"};
 inline constexpr std::string_view humanPartName(HumanPart p) {
   return kHumanPartNames[static_cast<int>(p)];
 }

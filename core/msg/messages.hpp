@@ -26,9 +26,9 @@ struct CameraIntrinsics {
 // One stereo frame as rendered (or grabbed). Images are 8-bit BGR (OpenCV order).
 struct StereoFrame {
   double t = 0.0;
-  cv::Mat left, right;        // CV_8UC3, height x width
-  cv::Mat depth_left;         // CV_32FC1, metric depth along +z of C (m); 0 = nothing
-  cv::Mat labels_left;        // CV_16UC1, see sim/render/README.md for the label codes
+  cv::Mat left, right;  // CV_8UC3, height x width
+  cv::Mat depth_left;   // CV_32FC1, metric depth along +z of C (m); 0 = nothing
+  cv::Mat labels_left;  // CV_16UC1, see sim/render/README.md for the label codes
   Eigen::Isometry3d X_RCl = Eigen::Isometry3d::Identity();  // left camera in root
   Eigen::Isometry3d X_RCr = Eigen::Isometry3d::Identity();  // right camera in root
   CameraIntrinsics intrinsics;
@@ -70,11 +70,11 @@ struct Obstacles {
 // The PPS output for one skin part (forearm or hand), aggregated over its taxels.
 struct PpsPartReading {
   SkinPart part = SkinPart::kLeftForearm;
-  bool active = false;                          // a_pps above the threshold
-  double a_pps = 0.0;                           // max modulated activation over the taxels
+  bool active = false;                             // a_pps above the threshold
+  double a_pps = 0.0;                              // max modulated activation over the taxels
   Eigen::Vector3d p_RC = Eigen::Vector3d::Zero();  // activation-weighted point P_C (root)
   Eigen::Vector3d n_RC = Eigen::Vector3d::Zero();  // activation-weighted normal n_C (root, unit)
-  int cause = -1;                               // index of the Keypoint that drove a_pps, −1 none
+  int cause = -1;  // index of the Keypoint that drove a_pps, −1 none
 };
 struct PpsReading {
   double t = 0.0;

@@ -11,8 +11,9 @@ namespace ppsbed::sim::world {
 
 TriangleMesh loadTriangleMesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode)
     throw core::kinematics::ModelError(path + ": cannot load mesh: " + importer.GetErrorString());
   TriangleMesh out;

@@ -10,8 +10,8 @@ namespace ppsbed::sim::world {
 
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3d> normals;   // per vertex (may be empty if the file has none)
-  std::vector<std::uint32_t> indices;     // 3 per triangle
+  std::vector<Eigen::Vector3d> normals;  // per vertex (may be empty if the file has none)
+  std::vector<std::uint32_t> indices;    // 3 per triangle
 };
 
 // Throws core::kinematics::ModelError naming the file if assimp cannot read it or it has

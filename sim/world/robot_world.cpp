@@ -25,7 +25,9 @@ btQuaternion toBt(const Eigen::Matrix3d& R) {
   const Eigen::Quaterniond q(R);
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
-btTransform toBt(const Eigen::Isometry3d& X) { return btTransform(toBt(Eigen::Matrix3d(X.linear())), toBt(Eigen::Vector3d(X.translation()))); }
+btTransform toBt(const Eigen::Isometry3d& X) {
+  return btTransform(toBt(Eigen::Matrix3d(X.linear())), toBt(Eigen::Vector3d(X.translation())));
+}
 Eigen::Isometry3d fromBt(const btTransform& t) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   const btQuaternion q = t.getRotation();
@@ -71,21 +73,25 @@ struct RobotWorld::Impl {
 RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     : model_(model), params_(params), impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
-  I.world = std::make_unique<btMultiBodyDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver, &I.config);
+  I.world = std::make_unique<btMultiBodyDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver,
+                                                       &I.config);
   I.world->setGravity(toBt(params.gravity_W));
   // Links hung on fixed joints (named frames, the upper-arm cover) are merged into the
   // body of their nearest revolute (or root) ancestor: Bullet then simulates one rigid
   // body per degree of freedom, and no tiny-mass link spoils the solver's conditioning.
   const std::size_t L = model.links.size();
-  std::vector<int> body_of(L, 0);                 // URDF link → body (URDF link index)
+  std::vector<int> body_of(L, 0);  // URDF link → body (URDF link index)
   std::vector<Eigen::Isometry3d> X_BL(L, Eigen::Isometry3d::Identity());  // link in its body frame
   I.locked.assign(model.numPositions(), std::nan(""));
   for (const auto& [name, value] : params.locked_joints) {
     const kin::Joint& j = model.joints[model.jointIndex(name)];
-    if (j.movable_index < 0) throw kin::ModelError(model.source + ": joint '" + name + "' is fixed, cannot lock it");
+    if (j.movable_index < 0)
+      throw kin::ModelError(model.source + ": joint '" + name + "' is fixed, cannot lock it");
     I.locked[j.movable_index] = std::clamp(value, j.lower, j.upper);
   }
-  auto isLocked = [&](const kin::Joint& j) { return j.movable_index >= 0 && !std::isnan(I.locked[j.movable_index]); };
+  auto isLocked = [&](const kin::Joint& j) {
+    return j.movable_index >= 0 && !std::isnan(I.locked[j.movable_index]);
+  };
   for (const kin::Joint& j : model.joints) {
     if (j.type == kin::JointType::kRevolute && !isLocked(j)) {
       body_of[j.child_link] = j.child_link;
@@ -117,7 +123,7 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
                     in.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   }
   // Bullet frame of each body: at its COM, along its principal axes.
-  I.X_CL.assign(L, Eigen::Isometry3d::Identity());   // URDF link frame in its body's COM frame
+  I.X_CL.assign(L, Eigen::Isometry3d::Identity());  // URDF link frame in its body's COM frame
   std::vector<Eigen::Isometry3d> X_BC(L, Eigen::Isometry3d::Identity());
   std::vector<Eigen::Vector3d> principal(L, Eigen::Vector3d::Zero());
   for (std::size_t b = 0; b < L; ++b) {
@@ -141,17 +147,19 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     if (body_of[i] == static_cast<int>(i)) I.bt_index[i] = n_bodies++;
   for (std::size_t i = 1; i < L; ++i) I.bt_index[i] = I.bt_index[body_of[i]];
   I.body_link = body_of;
-  I.body = std::make_unique<btMultiBody>(n_bodies, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true, /*canSleep=*/false);
+  I.body = std::make_unique<btMultiBody>(n_bodies, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true,
+                                         /*canSleep=*/false);
   I.body->setBaseWorldTransform(toBt(params.X_WR * X_BC[0]));
   I.dof_link.assign(model.numPositions(), -1);
   for (const kin::Joint& j : model.joints) {
     if (j.type != kin::JointType::kRevolute || isLocked(j)) continue;
     const int c = j.child_link, p = j.parent_link;
-    const Eigen::Isometry3d X_CpJ = I.X_CL[p] * j.X_PJ;   // joint frame in the parent COM frame
-    const Eigen::Isometry3d X_CcJ = I.X_CL[c];            // joint frame = child link frame at q = 0
-    const btQuaternion rot_parent_to_this = toBt(Eigen::Matrix3d(X_CcJ.linear() * X_CpJ.linear().transpose()));
-    I.body->setupRevolute(I.bt_index[c], mass[c], toBt(principal[c]), I.bt_index[p], rot_parent_to_this,
-                          toBt(Eigen::Vector3d(X_CcJ.linear() * j.axis_J)),
+    const Eigen::Isometry3d X_CpJ = I.X_CL[p] * j.X_PJ;  // joint frame in the parent COM frame
+    const Eigen::Isometry3d X_CcJ = I.X_CL[c];           // joint frame = child link frame at q = 0
+    const btQuaternion rot_parent_to_this =
+        toBt(Eigen::Matrix3d(X_CcJ.linear() * X_CpJ.linear().transpose()));
+    I.body->setupRevolute(I.bt_index[c], mass[c], toBt(principal[c]), I.bt_index[p],
+                          rot_parent_to_this, toBt(Eigen::Vector3d(X_CcJ.linear() * j.axis_J)),
                           toBt(Eigen::Vector3d(X_CpJ.translation())),
                           toBt(Eigen::Vector3d(-X_CcJ.translation())), true);
     I.dof_link[j.movable_index] = I.bt_index[c];
@@ -173,11 +181,15 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     for (const kin::Geometry& g : model.links[i].collisions) {
       std::unique_ptr<btCollisionShape> s;
       switch (g.type) {
-        case kin::GeometryType::kBox: s = std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(g.size / 2))); break;
+        case kin::GeometryType::kBox:
+          s = std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(g.size / 2)));
+          break;
         case kin::GeometryType::kCylinder:
           s = std::make_unique<btCylinderShapeZ>(btVector3(g.size.x(), g.size.y(), g.size.z() / 2));
           break;
-        case kin::GeometryType::kSphere: s = std::make_unique<btSphereShape>(g.size.x()); break;
+        case kin::GeometryType::kSphere:
+          s = std::make_unique<btSphereShape>(g.size.x());
+          break;
         case kin::GeometryType::kMesh: {
           const TriangleMesh mesh = loadTriangleMesh(g.mesh_path, g.mesh_scale);
           auto hull = std::make_unique<btConvexHullShape>();
@@ -211,8 +223,10 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     collider->setCollisionShape(shape);
     I.collider_link[collider.get()] = static_cast<int>(b);
     I.world->addCollisionObject(collider.get(), kRobotGroup, has_geometry ? kRobotMask : 0);
-    if (I.bt_index[b] < 0) I.body->setBaseCollider(collider.get());
-    else I.body->getLink(I.bt_index[b]).m_collider = collider.get();
+    if (I.bt_index[b] < 0)
+      I.body->setBaseCollider(collider.get());
+    else
+      I.body->getLink(I.bt_index[b]).m_collider = collider.get();
     I.colliders.push_back(std::move(collider));
   }
 
@@ -222,17 +236,24 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     if (I.dof_link[k] < 0) continue;  // locked
     const kin::Joint& j = model.joints[model.movable[k]];
     const double max_impulse = (j.effort_limit > 0 ? j.effort_limit : 40.0) * params.time_step;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(I.body.get(), I.dof_link[k], 0.0, max_impulse);
+    auto motor =
+        std::make_unique<btMultiBodyJointMotor>(I.body.get(), I.dof_link[k], 0.0, max_impulse);
     I.world->addMultiBodyConstraint(motor.get());
     I.motors[k] = std::move(motor);
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), I.dof_link[k], j.lower, j.upper);
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), I.dof_link[k],
+                                                                   j.lower, j.upper);
     I.world->addMultiBodyConstraint(limit.get());
     I.limits.push_back(std::move(limit));
   }
   I.target = Eigen::VectorXd::Zero(model.numPositions());
-  resetJointPositions(Eigen::VectorXd::Zero(model.numPositions()).cwiseMax(
-      Eigen::VectorXd::NullaryExpr(model.numPositions(), [&](Eigen::Index k) { return model.joints[model.movable[k]].lower; }))
-      .cwiseMin(Eigen::VectorXd::NullaryExpr(model.numPositions(), [&](Eigen::Index k) { return model.joints[model.movable[k]].upper; })));
+  resetJointPositions(
+      Eigen::VectorXd::Zero(model.numPositions())
+          .cwiseMax(Eigen::VectorXd::NullaryExpr(
+              model.numPositions(),
+              [&](Eigen::Index k) { return model.joints[model.movable[k]].lower; }))
+          .cwiseMin(Eigen::VectorXd::NullaryExpr(model.numPositions(), [&](Eigen::Index k) {
+            return model.joints[model.movable[k]].upper;
+          })));
 }
 
 RobotWorld::~RobotWorld() {
@@ -274,8 +295,8 @@ void RobotWorld::step() {
   for (int k = 0; k < model_.numPositions(); ++k) {
     if (I.dof_link[k] < 0) continue;
     const double q = I.body->getJointPos(I.dof_link[k]);
-    const double v = std::clamp((I.target[k] - q) / params_.servo_time_constant, -params_.velocity_cap,
-                                params_.velocity_cap);
+    const double v = std::clamp((I.target[k] - q) / params_.servo_time_constant,
+                                -params_.velocity_cap, params_.velocity_cap);
     I.motors[k]->setVelocityTarget(v, 1.0);
   }
   I.world->stepSimulation(params_.time_step, 0, params_.time_step);
@@ -298,7 +319,8 @@ Eigen::VectorXd RobotWorld::jointPositions() const {
 
 Eigen::VectorXd RobotWorld::jointVelocities() const {
   Eigen::VectorXd v(model_.numPositions());
-  for (int k = 0; k < v.size(); ++k) v[k] = impl_->dof_link[k] < 0 ? 0.0 : impl_->body->getJointVel(impl_->dof_link[k]);
+  for (int k = 0; k < v.size(); ++k)
+    v[k] = impl_->dof_link[k] < 0 ? 0.0 : impl_->body->getJointVel(impl_->dof_link[k]);
   return v;
 }
 

@@ -30,17 +30,18 @@ inline constexpr int kRobotCollisionGroup = 1 << 1;
 inline constexpr int kOtherCollisionGroup = 1 << 2;
 
 struct WorldParams {
-  double time_step = 0.001;                  // s (1 kHz)
+  double time_step = 0.001;                    // s (1 kHz)
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};  // m/s²
   Eigen::Isometry3d X_WR = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.60));
-  double servo_time_constant = 0.005;        // s: how fast the servo closes the position error
-  double velocity_cap = 200.0 * M_PI / 180;  // rad/s: position-direct velocity cap (maintainers' peak)
-  double min_link_mass = 1e-3;               // kg: massless bodies get this (Bullet needs > 0)
+  double servo_time_constant = 0.005;  // s: how fast the servo closes the position error
+  double velocity_cap =
+      200.0 * M_PI / 180;       // rad/s: position-direct velocity cap (maintainers' peak)
+  double min_link_mass = 1e-3;  // kg: massless bodies get this (Bullet needs > 0)
   int solver_iterations = 10;
   // Revolute joints held at a fixed value for the whole run (name → rad): Bullet treats them
   // as fixed joints, so joints that nothing commands (the other arm, the head, a fixed
   // torso) cost nothing to simulate. Their positions read back as the locked value.
-  std::map<std::string, double> locked_joints;                // Bullet constraint-solver iterations per step
+  std::map<std::string, double> locked_joints;  // Bullet constraint-solver iterations per step
 };
 
 class RobotWorld {

@@ -20,7 +20,8 @@ std::string scenarioPath(const std::string& name) {
   return std::string(PPSBED_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }
 
-nlohmann::json run(const std::string& name, const std::vector<std::string>& sets, const std::string& tag) {
+nlohmann::json run(const std::string& name, const std::vector<std::string>& sets,
+                   const std::string& tag) {
   const sc::Scenario s = sc::loadScenario(scenarioPath(name), sets);
   sc::RunOptions o;
   o.out_dir = testing::TempDir() + "/acceptance_" + name + "_" + tag;
@@ -35,7 +36,8 @@ nlohmann::json run(const std::string& name, const std::vector<std::string>& sets
 double handHeadClearance(const nlohmann::json& summary) {
   double m = 1e9;
   for (const char* r : {"l_hand", "l_forearm"})
-    for (const char* h : {"head", "l_hand", "r_hand"}) m = std::min(m, summary["min_clearance_m"][std::string(r) + "/" + h].get<double>());
+    for (const char* h : {"head", "l_hand", "r_hand"})
+      m = std::min(m, summary["min_clearance_m"][std::string(r) + "/" + h].get<double>());
   return m;
 }
 
@@ -51,20 +53,23 @@ class Acceptance : public testing::TestWithParam<std::string> {};
 
 TEST_P(Acceptance, AvoidanceKeepsTheHumanOffAndWithoutItTheyTouch) {
   const auto on = run(GetParam(), {"perception.keypoints=oracle"}, "on");
-  const auto off = run(GetParam(), {"perception.keypoints=oracle", "control.avoidance=false"}, "off");
+  const auto off =
+      run(GetParam(), {"perception.keypoints=oracle", "control.avoidance=false"}, "off");
   EXPECT_GT(handHeadClearance(on), 0.0) << on["min_clearance_m"].dump();
   EXPECT_EQ(on["contacts"]["count"].get<int>(), 0);
   EXPECT_LT(handHeadClearance(off), 0.02) << off["min_clearance_m"].dump();
   EXPECT_EQ(on["control"]["fallbacks"].get<int>(), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(PaperScenarios, Acceptance, testing::Values("static_reach", "hand_vs_head", "circle"));
+INSTANTIATE_TEST_SUITE_P(PaperScenarios, Acceptance,
+                         testing::Values("static_reach", "hand_vs_head", "circle"));
 
 TEST(AcceptanceHandVsHead, HeadIsAvoidedFartherThanTheHand) {
   const auto s = run("hand_vs_head", {"perception.keypoints=oracle"}, "onset");
   ASSERT_TRUE(s["avoidance_onset_m"].contains("head")) << s["avoidance_onset_m"].dump();
   ASSERT_TRUE(s["avoidance_onset_m"].contains("l_hand")) << s["avoidance_onset_m"].dump();
-  EXPECT_GT(s["avoidance_onset_m"]["head"].get<double>(), s["avoidance_onset_m"]["l_hand"].get<double>() + 0.05);
+  EXPECT_GT(s["avoidance_onset_m"]["head"].get<double>(),
+            s["avoidance_onset_m"]["l_hand"].get<double>() + 0.05);
 }
 
 TEST(AcceptanceCircle, TrackedBeforeTheHumanComesAndDisturbedAfter) {
@@ -99,7 +104,8 @@ TEST(AcceptanceCircle, TrackedBeforeTheHumanComesAndDisturbedAfter) {
 }
 
 TEST(AcceptanceDeterminism, SameConfigAndSeedGiveTheSameBytes) {
-  const std::vector<std::string> sets = {"perception.keypoints=oracle", "perception.oracle.noise_m=0.01",
+  const std::vector<std::string> sets = {"perception.keypoints=oracle",
+                                         "perception.oracle.noise_m=0.01",
                                          "perception.oracle.dropout=0.1", "duration_s=4"};
   auto a = run("static_reach", sets, "det_a");
   auto b = run("static_reach", sets, "det_b");
@@ -119,7 +125,8 @@ TEST(AcceptanceDeterminism, SameConfigAndSeedGiveTheSameBytes) {
 }
 
 TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
-  const sc::Scenario s = sc::loadScenario(scenarioPath("static_reach"), {"perception.keypoints=oracle", "duration_s=0.1"});
+  const sc::Scenario s = sc::loadScenario(scenarioPath("static_reach"),
+                                          {"perception.keypoints=oracle", "duration_s=0.1"});
   sc::RunOptions o;
   o.out_dir = testing::TempDir() + "/acceptance_exists";
   o.force = true;

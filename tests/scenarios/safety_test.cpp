@@ -17,5 +17,6 @@ TEST(Safety, WorkedExample) {
 TEST(Safety, GrowsWithRobotSpeed) {
   SafetyParams p;
   EXPECT_GT(protectiveSeparation(p, 0.5), protectiveSeparation(p, 0.1));
-  EXPECT_NEAR(protectiveSeparation(p, 0.2) - protectiveSeparation(p, 0.1), 0.1 * (0.1 + 0.15), 1e-12);
+  EXPECT_NEAR(protectiveSeparation(p, 0.2) - protectiveSeparation(p, 0.1), 0.1 * (0.1 + 0.15),
+              1e-12);
 }

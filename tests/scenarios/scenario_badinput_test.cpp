@@ -34,8 +34,10 @@ TEST(ScenarioBadInput, UnknownKeyWithSuggestion) {
 
 TEST(ScenarioBadInput, ValueOutOfRange) {
   EXPECT_NE(errorOf("duration_s: -2\n").find("minimum"), std::string::npos);
-  EXPECT_NE(errorOf("perception: {valence: {head: 1.5}}\n").find("perception.valence.head"), std::string::npos);
-  EXPECT_NE(errorOf("perception: {keypoints: orcale}\n").find("did you mean 'oracle'"), std::string::npos);
+  EXPECT_NE(errorOf("perception: {valence: {head: 1.5}}\n").find("perception.valence.head"),
+            std::string::npos);
+  EXPECT_NE(errorOf("perception: {keypoints: orcale}\n").find("did you mean 'oracle'"),
+            std::string::npos);
 }
 
 TEST(ScenarioBadInput, InconsistentRates) {
@@ -44,7 +46,8 @@ TEST(ScenarioBadInput, InconsistentRates) {
 }
 
 TEST(ScenarioBadInput, UnknownValenceKeypointAndMissingFiles) {
-  EXPECT_NE(errorOf("perception: {valence: {hed: 1.0}}\n").find("did you mean 'head'"), std::string::npos);
+  EXPECT_NE(errorOf("perception: {valence: {hed: 1.0}}\n").find("did you mean 'head'"),
+            std::string::npos);
   EXPECT_NE(errorOf("robot: {urdf: nope.urdf}\n").find("robot.urdf"), std::string::npos);
   EXPECT_THROW(sc::loadScenario("/nonexistent/scenario.yaml"), ConfigError);
 }
@@ -56,7 +59,8 @@ TEST(ScenarioBadInput, OverrideOfUnknownKey) {
 
 TEST(Scenario, DefaultsAndOverrides) {
   const std::string path = write("ok.yaml", "duration_s: 2\n");
-  const sc::Scenario s = sc::loadScenario(path, {"control.avoidance=false", "perception.keypoints=oracle", "seed=9"});
+  const sc::Scenario s =
+      sc::loadScenario(path, {"control.avoidance=false", "perception.keypoints=oracle", "seed=9"});
   EXPECT_FALSE(s.avoidance);
   EXPECT_EQ(s.perception, sc::PerceptionMode::kOracle);
   EXPECT_EQ(s.seed, 9u);

@@ -25,8 +25,8 @@ kin::RobotModel load(const std::string& path) {
 
 // Named frames: links that carry no geometry and hang on a fixed joint.
 bool isFrame(const kin::RobotModel& m, const kin::Link& l) {
-  return l.parent_joint >= 0 && m.joints[l.parent_joint].type == kin::JointType::kFixed && l.visuals.empty() &&
-         l.collisions.empty() && l.inertial.mass == 0.0;
+  return l.parent_joint >= 0 && m.joints[l.parent_joint].type == kin::JointType::kFixed &&
+         l.visuals.empty() && l.collisions.empty() && l.inertial.mass == 0.0;
 }
 
 void info(const std::string& path) {
@@ -37,21 +37,24 @@ void info(const std::string& path) {
   std::cout << std::fixed << std::setprecision(1);
   for (int k = 0; k < m.numPositions(); ++k) {
     const kin::Joint& j = m.joints[m.movable[k]];
-    std::cout << "  " << std::setw(2) << k << "  " << std::left << std::setw(18) << j.name << std::right
-              << " revolute  axis (" << j.axis_J.x() << ", " << j.axis_J.y() << ", " << j.axis_J.z() << ")  limits ["
-              << j.lower * 180 / M_PI << ", " << j.upper * 180 / M_PI << "] deg  "
-              << m.links[j.parent_link].name << " -> " << m.links[j.child_link].name << "\n";
+    std::cout << "  " << std::setw(2) << k << "  " << std::left << std::setw(18) << j.name
+              << std::right << " revolute  axis (" << j.axis_J.x() << ", " << j.axis_J.y() << ", "
+              << j.axis_J.z() << ")  limits [" << j.lower * 180 / M_PI << ", "
+              << j.upper * 180 / M_PI << "] deg  " << m.links[j.parent_link].name << " -> "
+              << m.links[j.child_link].name << "\n";
   }
   std::cout << "\nlinks:\n";
   for (const kin::Link& l : m.links) {
     if (isFrame(m, l)) continue;
-    std::cout << "  " << std::left << std::setw(18) << l.name << std::right << " mass " << std::setprecision(3)
-              << l.inertial.mass << " kg, " << l.visuals.size() << " visual, " << l.collisions.size()
-              << " collision\n";
+    std::cout << "  " << std::left << std::setw(18) << l.name << std::right << " mass "
+              << std::setprecision(3) << l.inertial.mass << " kg, " << l.visuals.size()
+              << " visual, " << l.collisions.size() << " collision\n";
   }
   std::cout << "\nnamed frames:\n";
   for (const kin::Link& l : m.links)
-    if (isFrame(m, l)) std::cout << "  " << l.name << " (on " << m.links[m.joints[l.parent_joint].parent_link].name << ")\n";
+    if (isFrame(m, l))
+      std::cout << "  " << l.name << " (on " << m.links[m.joints[l.parent_joint].parent_link].name
+                << ")\n";
   std::cout << "\nchains from the root to each leaf:\n";
   for (const kin::Link& l : m.links) {
     if (!l.child_joints.empty()) continue;
@@ -74,7 +77,8 @@ void check(const std::string& path) {
     if (l.inertial.mass > 0) {
       const Eigen::Vector3d d = I.diagonal();
       if (d.minCoeff() <= 0 || d[0] + d[1] < d[2] || d[0] + d[2] < d[1] || d[1] + d[2] < d[0]) {
-        std::cerr << path << ": link '" << l.name << "': inertia violates the triangle inequality\n";
+        std::cerr << path << ": link '" << l.name
+                  << "': inertia violates the triangle inequality\n";
         ++problems;
       }
     }
@@ -83,7 +87,8 @@ void check(const std::string& path) {
   std::cout << path << ": ok (" << m.links.size() << " links, " << m.numPositions() << " dof)\n";
 }
 
-void fk(const std::string& path, const std::string& frame, const std::string& qspec, const std::string& base) {
+void fk(const std::string& path, const std::string& frame, const std::string& qspec,
+        const std::string& base) {
   const kin::RobotModel m = load(path);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m.numPositions());
   std::stringstream ss(qspec);
@@ -124,7 +129,8 @@ void fk(const std::string& path, const std::string& frame, const std::string& qs
   nlohmann::json X = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) {
     nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(std::abs(st.X_BT.matrix()(r, c)) < 1e-15 ? 0.0 : st.X_BT.matrix()(r, c));
+    for (int c = 0; c < 4; ++c)
+      row.push_back(std::abs(st.X_BT.matrix()(r, c)) < 1e-15 ? 0.0 : st.X_BT.matrix()(r, c));
     X.push_back(row);
   }
   out["X_R"] = X;
@@ -133,11 +139,13 @@ void fk(const std::string& path, const std::string& frame, const std::string& qs
 
 void setup(CLI::App& app) {
   app.require_subcommand(1);
-  auto* i = app.add_subcommand("info", "List links, joints (type, axis, limits), chains and named frames");
+  auto* i = app.add_subcommand("info",
+                               "List links, joints (type, axis, limits), chains and named frames");
   auto* path_i = new std::string;
   i->add_option("urdf", *path_i, "URDF file")->required();
   i->callback([path_i] { info(*path_i); });
-  auto* c = app.add_subcommand("check", "Validate a URDF (XML, limits, numbers, meshes, tree, inertias)");
+  auto* c =
+      app.add_subcommand("check", "Validate a URDF (XML, limits, numbers, meshes, tree, inertias)");
   auto* path_c = new std::string;
   c->add_option("urdf", *path_c, "URDF file")->required();
   c->callback([path_c] { check(*path_c); });
@@ -148,7 +156,8 @@ void setup(CLI::App& app) {
   auto* a = new FkArgs;
   f->add_option("urdf", a->path, "URDF file")->required();
   f->add_option("--to", a->frame, "frame (link) name, e.g. l_hand_ee")->required();
-  f->add_option("--q", a->q, "joint values in degrees: \"name=value_deg,...\" (unlisted joints at 0)");
+  f->add_option("--q", a->q,
+                "joint values in degrees: \"name=value_deg,...\" (unlisted joints at 0)");
   f->add_option("--base", a->base, "base frame (default root_link)");
   f->callback([a] { fk(a->path, a->frame, a->q, a->base); });
 }

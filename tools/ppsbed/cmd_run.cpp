@@ -20,7 +20,8 @@ struct RunArgs {
 void run(const RunArgs& a) {
   namespace sc = ppsbed::scenarios;
   if (a.describe) {
-    std::cout << "key\ttype\tdefault\tdescription\n" << ppsbed::core::config::describe(*sc::scenarioSchema());
+    std::cout << "key\ttype\tdefault\tdescription\n"
+              << ppsbed::core::config::describe(*sc::scenarioSchema());
     return;
   }
   if (a.scenario.empty()) throw ppsbed::cli::UsageError("run: a scenario file is required");
@@ -38,9 +39,11 @@ void run(const RunArgs& a) {
   o.quiet = a.quiet;
   const sc::RunResult r = sc::runScenario(s, o);
   std::cout << fmt::format(
-      "{}: {:.1f} s simulated in {:.1f} s ({:.1f}x real time); min clearance {:.3f} m; {} contact(s); results "
+      "{}: {:.1f} s simulated in {:.1f} s ({:.1f}x real time); min clearance {:.3f} m; {} "
+      "contact(s); results "
       "in {}\n",
-      s.name, r.sim_time_s, r.wall_time_s, r.real_time_factor, r.min_clearance_m, r.contacts, r.out_dir);
+      s.name, r.sim_time_s, r.wall_time_s, r.real_time_factor, r.min_clearance_m, r.contacts,
+      r.out_dir);
 }
 
 void setup(CLI::App& app) {
@@ -52,11 +55,13 @@ void setup(CLI::App& app) {
   app.add_flag("--video", a->video, "also write video.mp4 of the left camera with overlays");
   app.add_flag("--force", a->force, "replace the files of an existing output folder");
   app.add_flag("--print-config", a->print_config, "print the resolved configuration and exit");
-  app.add_flag("--describe", a->describe, "print every scenario key with its type, default and description");
+  app.add_flag("--describe", a->describe,
+               "print every scenario key with its type, default and description");
   app.add_flag("--quiet", a->quiet, "no progress line");
   app.callback([a] { run(*a); });
 }
 
-const ppsbed::cli::Registration reg{"run", "Run a scenario headless and write its results folder", setup};
+const ppsbed::cli::Registration reg{"run", "Run a scenario headless and write its results folder",
+                                    setup};
 
 }  // namespace

@@ -16,7 +16,8 @@ std::vector<Command>& registry() {
 }  // namespace ppsbed::cli
 
 int main(int argc, char** argv) {
-  CLI::App app{"ppsbed — a physics-simulation testbed for peripersonal-space avoidance on the iCub"};
+  CLI::App app{
+      "ppsbed — a physics-simulation testbed for peripersonal-space avoidance on the iCub"};
   app.set_version_flag("--version", std::string(PPSBED_VERSION));
   app.require_subcommand(1);
   auto& commands = ppsbed::cli::registry();

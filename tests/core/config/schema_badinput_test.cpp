@@ -6,11 +6,13 @@ namespace cfg = ppsbed::core::config;
 
 namespace {
 cfg::NodePtr schema() {
-  return cfg::Map({{"duration_s", cfg::Double(10.0, "run length", 0.0)},
-                   {"control", cfg::Map({{"avoidance", cfg::Bool(true, "reshape bounds")},
-                                         {"solver", cfg::String("active_set", "solver", {"active_set", "ipopt"})},
-                                         {"x_d", cfg::Vector({0, 0, 0}, "target", 3)}})},
-                   {"keyframes", cfg::List(cfg::Map({{"t", cfg::RequiredDouble("time")}}))}});
+  return cfg::Map(
+      {{"duration_s", cfg::Double(10.0, "run length", 0.0)},
+       {"control",
+        cfg::Map({{"avoidance", cfg::Bool(true, "reshape bounds")},
+                  {"solver", cfg::String("active_set", "solver", {"active_set", "ipopt"})},
+                  {"x_d", cfg::Vector({0, 0, 0}, "target", 3)}})},
+       {"keyframes", cfg::List(cfg::Map({{"t", cfg::RequiredDouble("time")}}))}});
 }
 
 std::string errorOf(const std::string& text) {

@@ -9,9 +9,10 @@ cfg::NodePtr exampleSchema() {
   return cfg::Map({
       {"duration_s", cfg::Double(10.0, "run length", 0.0)},
       {"seed", cfg::Int(1, "random seed", 0)},
-      {"control", cfg::Map({{"avoidance", cfg::Bool(true, "reshape bounds")},
-                            {"solver", cfg::String("active_set", "QP solver", {"active_set", "ipopt"})},
-                            {"x_d", cfg::Vector({-0.3, -0.15, 0.1}, "target (m)", 3)}})},
+      {"control",
+       cfg::Map({{"avoidance", cfg::Bool(true, "reshape bounds")},
+                 {"solver", cfg::String("active_set", "QP solver", {"active_set", "ipopt"})},
+                 {"x_d", cfg::Vector({-0.3, -0.15, 0.1}, "target (m)", 3)}})},
       {"valence", cfg::OpenMap(cfg::Double(0.0, "valence", -1.0, 1.0))},
       {"keyframes", cfg::List(cfg::Map({{"t", cfg::RequiredDouble("time (s)")}}))},
   });
@@ -30,7 +31,9 @@ TEST(Schema, FillsDefaults) {
 
 TEST(Schema, OpenMapsAndLists) {
   auto s = exampleSchema();
-  YAML::Node r = cfg::resolve(*s, YAML::Load("valence: {head: 1.0, l_hand: -0.5}\nkeyframes: [{t: 1}, {t: 2.5}]"), "a.yaml");
+  YAML::Node r = cfg::resolve(
+      *s, YAML::Load("valence: {head: 1.0, l_hand: -0.5}\nkeyframes: [{t: 1}, {t: 2.5}]"),
+      "a.yaml");
   EXPECT_DOUBLE_EQ(r["valence"]["head"].as<double>(), 1.0);
   EXPECT_EQ(r["keyframes"].size(), 2u);
   EXPECT_DOUBLE_EQ(r["keyframes"][1]["t"].as<double>(), 2.5);

@@ -53,7 +53,8 @@ TEST(Chain, ArmMatchesIndependentDhAt1000Configurations) {
 
 TEST(Chain, EyeCameraMatchesDhEyeFrame) {
   for (bool left : {true, false}) {
-    const kin::ChainModel cam = kin::makeChain(icub(), "root_link", left ? "l_eye_camera" : "r_eye_camera");
+    const kin::ChainModel cam =
+        kin::makeChain(icub(), "root_link", left ? "l_eye_camera" : "r_eye_camera");
     ASSERT_EQ(cam.size(), 8);
     kin::ChainState st(cam);
     std::mt19937_64 rng(7);
@@ -117,7 +118,8 @@ TEST(Chain, JacobianMatchesCentralDifferences) {
 TEST(Chain, JointsDistalToThePointHaveZeroColumns) {
   const kin::ChainModel c = kin::makeChain(icub(), "root_link", "l_hand_ee");
   kin::ChainState st(c);
-  kin::forwardKinematics(c, st, Eigen::VectorXd::Constant(10, 0.2).cwiseMax(c.lower).cwiseMin(c.upper));
+  kin::forwardKinematics(c, st,
+                         Eigen::VectorXd::Constant(10, 0.2).cwiseMax(c.lower).cwiseMin(c.upper));
   kin::Matrix6Xd J;
   kin::pointJacobian(c, st, st.X_BJ[6].translation() + Eigen::Vector3d(0, 0, 0.05), 6, J);
   EXPECT_EQ(J.rightCols(3).norm(), 0.0);

@@ -27,17 +27,19 @@ TEST(RobotModelBadInput, MalformedXml) {
 }
 
 TEST(RobotModelBadInput, RevoluteJointWithoutLimits) {
-  const std::string e = errorOf(std::string(kHead) +
-                                "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                                "<axis xyz=\"0 0 1\"/></joint></robot>");
+  const std::string e =
+      errorOf(std::string(kHead) +
+              "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+              "<axis xyz=\"0 0 1\"/></joint></robot>");
   EXPECT_NE(e.find("test.urdf"), std::string::npos);
   EXPECT_NE(e.find("j"), std::string::npos);
 }
 
 TEST(RobotModelBadInput, NonFiniteNumber) {
-  const std::string e = errorOf(std::string(kHead) +
-                                "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
-                                "<origin xyz=\"0 nan 0\"/></joint></robot>");
+  const std::string e =
+      errorOf(std::string(kHead) +
+              "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
+              "<origin xyz=\"0 nan 0\"/></joint></robot>");
   // urdfdom rejects the number itself; the message names the value and the joint.
   EXPECT_NE(e.find("test.urdf"), std::string::npos);
   EXPECT_NE(e.find("nan"), std::string::npos);
@@ -54,9 +56,10 @@ TEST(RobotModelBadInput, MissingMeshFile) {
 }
 
 TEST(RobotModelBadInput, Loop) {
-  const std::string e = errorOf(std::string(kHead) +
-                                "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
-                                "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>");
+  const std::string e = errorOf(
+      std::string(kHead) +
+      "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+      "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>");
   EXPECT_NE(e.find("test.urdf"), std::string::npos);
   EXPECT_FALSE(e.empty());
 }
@@ -66,7 +69,8 @@ TEST(RobotModelBadInput, MissingFile) {
 }
 
 TEST(RobotModelBadInput, UnknownFrameInChain) {
-  const kin::RobotModel m = kin::loadUrdfFile(std::string(PPSBED_SOURCE_DIR) + "/models/icub/icub_upper_body.urdf");
+  const kin::RobotModel m =
+      kin::loadUrdfFile(std::string(PPSBED_SOURCE_DIR) + "/models/icub/icub_upper_body.urdf");
   try {
     kin::makeChain(m, "root_link", "l_hand_eee");
     FAIL();

@@ -14,8 +14,8 @@ TEST(RobotModel, LoadsTheIcubUpperBody) {
   const kin::RobotModel m = kin::loadUrdfFile(kUrdf);
   EXPECT_EQ(m.links[0].name, "root_link");
   EXPECT_EQ(m.numPositions(), 23);  // torso 3, arms 2 x 7, neck 3, eyes tilt, 2 eye pans
-  for (const char* f : {"l_eye_camera", "r_eye_camera", "l_forearm_skin", "r_forearm_skin", "l_palm",
-                        "r_palm", "l_hand_ee", "r_hand_ee"})
+  for (const char* f : {"l_eye_camera", "r_eye_camera", "l_forearm_skin", "r_forearm_skin",
+                        "l_palm", "r_palm", "l_hand_ee", "r_hand_ee"})
     EXPECT_TRUE(m.hasLink(f)) << f;
   const auto names = m.positionNames();
   EXPECT_EQ(names[0], "torso_pitch");

@@ -8,8 +8,9 @@
 using ppsbed::sim::world::loadTriangleMesh;
 
 TEST(MeshLoader, LoadsAGeneratedIcubMesh) {
-  const auto mesh = loadTriangleMesh(std::string(PPSBED_SOURCE_DIR) + "/models/icub/meshes/l_forearm.obj",
-                                     Eigen::Vector3d::Ones());
+  const auto mesh =
+      loadTriangleMesh(std::string(PPSBED_SOURCE_DIR) + "/models/icub/meshes/l_forearm.obj",
+                       Eigen::Vector3d::Ones());
   EXPECT_GT(mesh.indices.size(), 100u);
   EXPECT_EQ(mesh.indices.size() % 3, 0u);
 }
@@ -23,5 +24,6 @@ TEST(MeshLoaderBadInput, MissingAndCorruptFiles) {
   }
   const std::string bad = testing::TempDir() + "/corrupt.obj";
   std::ofstream(bad) << "this is not a mesh\n";
-  EXPECT_THROW(loadTriangleMesh(bad, Eigen::Vector3d::Ones()), ppsbed::core::kinematics::ModelError);
+  EXPECT_THROW(loadTriangleMesh(bad, Eigen::Vector3d::Ones()),
+               ppsbed::core::kinematics::ModelError);
 }

@@ -42,7 +42,8 @@ TEST(RobotWorld, BulletLinkPosesEqualCoreFkAt1000Configurations) {
     for (std::size_t l = 0; l < X_RL.size(); ++l) {
       const Eigen::Isometry3d X = X_WR * X_RL[l];
       worst_p = std::max(worst_p, (X.translation() - X_WL[l].translation()).norm());
-      worst_r = std::max(worst_r, Eigen::AngleAxisd(X.linear().transpose() * X_WL[l].linear()).angle());
+      worst_r =
+          std::max(worst_r, Eigen::AngleAxisd(X.linear().transpose() * X_WL[l].linear()).angle());
     }
   }
   EXPECT_LT(worst_p, 1e-9);
@@ -127,5 +128,6 @@ TEST(RobotWorld, LockedJointsStayAndTheRestMatchesFk) {
   world.linkPoses(X_WL);
   kin::linkPoses(m, world.jointPositions(), X_RL);
   for (std::size_t l = 0; l < X_RL.size(); ++l)
-    EXPECT_LT(((p.X_WR * X_RL[l]).translation() - X_WL[l].translation()).norm(), 1e-9) << m.links[l].name;
+    EXPECT_LT(((p.X_WR * X_RL[l]).translation() - X_WL[l].translation()).norm(), 1e-9)
+        << m.links[l].name;
 }
