@@ -3,7 +3,8 @@
 # boosted (+1.0). The hand comes close to the end-effector and forearm early (< 5 s) and only
 # just drives the activation over 0.2: small bound changes, the task still succeeds. At
 # ~22 s the head leans into the end-effector's PPS: a strong response, the robot gives up the
-# target and keeps a wide margin from the head.
+# target and keeps a margin from the head. The head leans in from the palm side (the side the
+# palm's receptive fields face): from above the hand it would stay outside them.
 name: hand_vs_head
 description: valences hands -0.5, head +1.0; hand close early, head leaning in at ~22 s
 duration_s: 26.0
@@ -21,7 +22,7 @@ human:
   position: [-0.70, -0.15, 0.0]
   targets:
     - {part: l_hand, frame: root, p: [-0.34, -0.07, 0.13], t_arrive: 3.5, hold: 1.5, speed: 0.2}
-    - {part: head, frame: root, p: [-0.38, -0.10, 0.24], t_arrive: 22.0, hold: 2.0, speed: 0.15}
+    - {part: head, frame: root, p: [-0.33, -0.04, 0.13], t_arrive: 22.0, hold: 2.0, speed: 0.15}
 perception:
   keypoints: blazepose
   latency_s: 0.033
