@@ -246,7 +246,6 @@ void RunLog::tick(const TickRecord& r) {
   }
   ee_error_.push_back(c.position_error);
   ee_error_ref_.push_back(ee_ref);
-  ee_error_t_.push_back(r.t);
   ++ticks_;
 }
 

@@ -40,7 +40,6 @@ class RunLog {
 
   void tick(const TickRecord& r);
   void event(double t, const std::string& kind, const std::string& detail);
-  void perception(const core::stereo::PerceptionErrorFrame&) {}
   core::stereo::PerceptionErrorLog& perceptionErrors() { return perception_errors_; }
 
   // Finishes the files (renamed into place) and returns the deterministic summary.
@@ -66,7 +65,6 @@ class RunLog {
   std::array<double, core::kNumHumanParts> time_below_sp_{};
   std::array<double, core::kNumHumanParts> min_margin_;
   std::vector<double> ee_error_, ee_error_ref_;
-  std::vector<double> ee_error_t_;
   int solver_failures_ = 0;
   int ticks_ = 0;
   int events_count_ = 0;

@@ -120,6 +120,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   world.resetJointPositions(q0);
   Eigen::VectorXd q_target = q0;
   Eigen::VectorXd q_chain = kin::chainPositions(chain, q0);
+  Eigen::VectorXd q_now = q0;  // measured joints, refilled every control period
   controller.reset(0.0, q_chain);
   std::vector<std::string> joint_names = chain.joint_names;
 
@@ -385,7 +386,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
         core::pps::updatePps(pps_model, pps_state, X_R_skin, current.obstacles, pps_reading);
       }
       // control
-      const Eigen::VectorXd q_now = world.jointPositions();
+      world.jointPositions(q_now);
       for (int j = 0; j < chain.size(); ++j) q_chain[j] = q_now[chain.robot_position_index[j]];
       const core::control::ControlStep* step;
       {

@@ -312,9 +312,14 @@ const std::string* RobotWorld::linkOf(const btCollisionObject* object) const {
 
 Eigen::VectorXd RobotWorld::jointPositions() const {
   Eigen::VectorXd q(model_.numPositions());
+  jointPositions(q);
+  return q;
+}
+
+void RobotWorld::jointPositions(Eigen::VectorXd& q) const {
+  q.resize(model_.numPositions());
   for (int k = 0; k < q.size(); ++k)
     q[k] = impl_->dof_link[k] < 0 ? impl_->locked[k] : impl_->body->getJointPos(impl_->dof_link[k]);
-  return q;
 }
 
 Eigen::VectorXd RobotWorld::jointVelocities() const {

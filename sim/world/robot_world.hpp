@@ -65,6 +65,8 @@ class RobotWorld {
 
   double time() const { return time_; }
   Eigen::VectorXd jointPositions() const;
+  // The same into a vector sized once by the caller (no allocation in a loop).
+  void jointPositions(Eigen::VectorXd& q) const;
   Eigen::VectorXd jointVelocities() const;
   // Pose of every URDF link in W (same indexing as model().links), from Bullet's state.
   void linkPoses(std::vector<Eigen::Isometry3d>& X_WL) const;
