@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/world/chain_dynamics.hpp"
 #include "sim/world/mesh_loader.hpp"
 
 namespace ppsbed::sim::world {
@@ -66,6 +67,11 @@ struct RobotWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   Eigen::VectorXd target;
+  // The servo shortcut's model and workspace, indexed by Bullet link (= degree of freedom).
+  ChainDynamicsModel chain;
+  ChainDynamicsScratch chain_scratch;
+  std::vector<double> max_impulse, lower, upper;  // per Bullet link: N·m·s, rad, rad
+  Eigen::VectorXd q_bt, v_bt, vdot_bt, v_servo, tau;
   mutable btAlignedObjectArray<btQuaternion> scratch_q;  // Bullet's forwardKinematics workspace
   mutable btAlignedObjectArray<btVector3> scratch_m;
 };
@@ -151,6 +157,12 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
                                          /*canSleep=*/false);
   I.body->setBaseWorldTransform(toBt(params.X_WR * X_BC[0]));
   I.dof_link.assign(model.numPositions(), -1);
+  I.chain.X_WB = params.X_WR * X_BC[0];
+  I.chain.gravity_W = params.gravity_W;
+  I.chain.bodies.resize(n_bodies);
+  I.max_impulse.resize(n_bodies);
+  I.lower.resize(n_bodies);
+  I.upper.resize(n_bodies);
   for (const kin::Joint& j : model.joints) {
     if (j.type != kin::JointType::kRevolute || isLocked(j)) continue;
     const int c = j.child_link, p = j.parent_link;
@@ -163,7 +175,22 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
                           toBt(Eigen::Vector3d(X_CpJ.translation())),
                           toBt(Eigen::Vector3d(-X_CcJ.translation())), true);
     I.dof_link[j.movable_index] = I.bt_index[c];
+    ChainBody& cb = I.chain.bodies[I.bt_index[c]];
+    cb.parent = I.bt_index[p];
+    cb.X_PJ = X_CpJ;
+    cb.axis_J = j.axis_J;
+    cb.X_JC = X_CcJ.inverse();
+    cb.mass = mass[c];
+    cb.inertia_C = principal[c];
+    // Bullet's featherstone sweep needs parents first too; the URDF's link order gives that.
+    if (cb.parent >= I.bt_index[c])
+      throw kin::ModelError(model.source + ": link '" + model.links[c].name +
+                            "' comes before its parent in the URDF's link order");
+    I.max_impulse[I.bt_index[c]] = (j.effort_limit > 0 ? j.effort_limit : 40.0) * params.time_step;
+    I.lower[I.bt_index[c]] = j.lower;
+    I.upper[I.bt_index[c]] = j.upper;
   }
+  for (auto* x : {&I.q_bt, &I.v_bt, &I.vdot_bt, &I.v_servo, &I.tau}) x->resize(n_bodies);
   I.body->setHasSelfCollision(false);
   I.body->setLinearDamping(0.0);
   I.body->setAngularDamping(0.0);
@@ -235,9 +262,8 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
   for (int k = 0; k < model.numPositions(); ++k) {
     if (I.dof_link[k] < 0) continue;  // locked
     const kin::Joint& j = model.joints[model.movable[k]];
-    const double max_impulse = (j.effort_limit > 0 ? j.effort_limit : 40.0) * params.time_step;
-    auto motor =
-        std::make_unique<btMultiBodyJointMotor>(I.body.get(), I.dof_link[k], 0.0, max_impulse);
+    auto motor = std::make_unique<btMultiBodyJointMotor>(I.body.get(), I.dof_link[k], 0.0,
+                                                         I.max_impulse[I.dof_link[k]]);
     I.world->addMultiBodyConstraint(motor.get());
     I.motors[k] = std::move(motor);
     auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), I.dof_link[k],
@@ -298,9 +324,63 @@ void RobotWorld::step() {
     const double v = std::clamp((I.target[k] - q) / params_.servo_time_constant,
                                 -params_.velocity_cap, params_.velocity_cap);
     I.motors[k]->setVelocityTarget(v, 1.0);
+    I.v_servo[I.dof_link[k]] = v;
   }
-  I.world->stepSimulation(params_.time_step, 0, params_.time_step);
+  if (params_.servo_shortcut && servoShortcutStep()) {
+    ++counts_.shortcut;
+  } else {
+    I.world->stepSimulation(params_.time_step, 0, params_.time_step);
+    ++counts_.solved;
+  }
   time_ += params_.time_step;
+}
+
+bool RobotWorld::servoShortcutStep() {
+  Impl& I = *impl_;
+  const double dt = params_.time_step;
+  const int n = static_cast<int>(I.chain.bodies.size());
+  for (int l = 0; l < n; ++l) {
+    I.q_bt[l] = I.body->getJointPos(l);
+    I.v_bt[l] = I.body->getJointVel(l);
+    I.vdot_bt[l] = (I.v_servo[l] - I.v_bt[l]) / dt;
+    // A joint-limit row binds only if the step would carry the joint past its limit.
+    const double q_next = I.q_bt[l] + dt * I.v_servo[l];
+    if (!(q_next >= I.lower[l] && q_next <= I.upper[l])) return false;
+  }
+  // The impulse each servo needs to reach its velocity in this step, with gravity and the
+  // velocity-product terms: if all are inside the motors' bounds, the constraint solve's
+  // solution has every servo row unsaturated, i.e. v = v_servo.
+  inverseDynamics(I.chain, I.q_bt, I.v_bt, I.vdot_bt, I.chain_scratch, I.tau);
+  for (int l = 0; l < n; ++l)
+    if (!(std::abs(I.tau[l]) * dt < I.max_impulse[l])) return false;  // NaN falls back too
+  // As in Bullet's step: collision detection on the state at the start of the step.
+  I.world->performDiscreteCollisionDetection();
+  if (contactConstrainsRobot()) return false;
+  for (int l = 0; l < n; ++l) I.body->setJointVel(l, I.v_servo[l]);
+  I.body->stepPositionsMultiDof(dt);
+  I.body->updateCollisionObjectWorldTransforms(I.scratch_q, I.scratch_m);
+  return true;
+}
+
+// Whether a contact point joins a robot link to a body with contact response (the human's
+// capsules have none): Bullet would then add contact rows to the solve.
+bool RobotWorld::contactConstrainsRobot() const {
+  const Impl& I = *impl_;
+  const btDispatcher* dispatcher = I.world->getDispatcher();
+  auto isRobot = [&](const btCollisionObject* o) {
+    const btMultiBodyLinkCollider* c = btMultiBodyLinkCollider::upcast(o);
+    return c && c->m_multiBody == I.body.get();
+  };
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold =
+        const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
+    if (manifold->getNumContacts() == 0) continue;
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    if (!a->hasContactResponse() || !b->hasContactResponse()) continue;
+    if (isRobot(a) || isRobot(b)) return true;
+  }
+  return false;
 }
 
 btCollisionWorld& RobotWorld::collisionWorld() { return *impl_->world; }

@@ -9,6 +9,14 @@
 // re-evaluated every physics step, with the motor impulse bounded by the joint's effort
 // limit. Joint limits are Bullet joint-limit constraints.
 //
+// The servo shortcut: when every servo can reach its target velocity within its effort
+// limit, no joint limit would be crossed and no contact with a responding body touches the
+// robot, Bullet's exact constraint solve (most of a step's cost) has a known answer — every
+// joint moves at exactly its servo velocity. step() then checks this with the inverse
+// dynamics of the same bodies (chain_dynamics.hpp) and sets the velocities itself; it still
+// runs Bullet's collision detection, position integration and transform update. Any other
+// step goes through Bullet's solver.
+//
 // Frames: the robot's root R sits at X_WR in the world W. Bullet works in link centre-of-
 // mass frames (principal axes); everything this class returns is in URDF link frames.
 #include <Eigen/Geometry>
@@ -38,10 +46,18 @@ struct WorldParams {
       200.0 * M_PI / 180;       // rad/s: position-direct velocity cap (maintainers' peak)
   double min_link_mass = 1e-3;  // kg: massless bodies get this (Bullet needs > 0)
   int solver_iterations = 10;
+  // Take the servo shortcut where it is exact (see above); off = Bullet solves every step.
+  bool servo_shortcut = true;
   // Revolute joints held at a fixed value for the whole run (name → rad): Bullet treats them
   // as fixed joints, so joints that nothing commands (the other arm, the head, a fixed
   // torso) cost nothing to simulate. Their positions read back as the locked value.
-  std::map<std::string, double> locked_joints;  // Bullet constraint-solver iterations per step
+  std::map<std::string, double> locked_joints;
+};
+
+// How the steps so far were taken.
+struct StepCounts {
+  long shortcut = 0;  // servo shortcut (no constraint solve needed)
+  long solved = 0;    // Bullet's full step with its constraint solver
 };
 
 class RobotWorld {
@@ -64,6 +80,7 @@ class RobotWorld {
   void step();
 
   double time() const { return time_; }
+  const StepCounts& stepCounts() const { return counts_; }
   Eigen::VectorXd jointPositions() const;
   // The same into a vector sized once by the caller (no allocation in a loop).
   void jointPositions(Eigen::VectorXd& q) const;
@@ -82,6 +99,10 @@ class RobotWorld {
   WorldParams params_;
   std::unique_ptr<Impl> impl_;
   double time_ = 0.0;
+  StepCounts counts_;
+
+  bool servoShortcutStep();
+  bool contactConstrainsRobot() const;
 };
 
 }  // namespace ppsbed::sim::world

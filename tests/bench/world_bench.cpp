@@ -63,3 +63,43 @@ static void BM_IcubPhysicsStepArmOnlyMidRange(benchmark::State& state) {
   stepWhileTimed(state, world);
 }
 BENCHMARK(BM_IcubPhysicsStepArmOnlyMidRange);
+
+// The circle scenario's case: the torso and the left arm (10 joints) follow a 50 Hz stream
+// of position targets (slow sines). Arg 1 = with the servo shortcut, 0 = Bullet solves every
+// step; the counter is the fraction of steps the shortcut took.
+static void BM_IcubPhysicsStepTorsoArmTracking(benchmark::State& state) {
+  const kin::RobotModel m = icub();
+  ppsbed::sim::world::WorldParams p;
+  p.servo_shortcut = state.range(0) != 0;
+  const std::map<std::string, double> moving_deg{
+      {"torso_pitch", 0.0},        {"torso_roll", 0.0},       {"torso_yaw", 0.0},
+      {"l_shoulder_pitch", -27.8}, {"l_shoulder_roll", 24.9}, {"l_shoulder_yaw", -1.8},
+      {"l_elbow", 77.5},           {"l_wrist_prosup", -16.3}, {"l_wrist_pitch", 6.5},
+      {"l_wrist_yaw", 21.7}};
+  for (const auto& name : m.positionNames())
+    if (!moving_deg.count(name)) p.locked_joints[name] = 0.0;
+  ppsbed::sim::world::RobotWorld world(m, p);
+  Eigen::VectorXd q0 = world.jointPositions();
+  for (const auto& [name, deg] : moving_deg)
+    q0[m.joints[m.jointIndex(name)].movable_index] = deg * M_PI / 180;
+  world.resetJointPositions(q0);
+  Eigen::VectorXd target = q0;
+  long step = 0;
+  for (auto _ : state) {
+    if (step % 20 == 0) {
+      const double t = 0.001 * step;
+      for (const auto& [name, deg] : moving_deg) {
+        const int k = m.joints[m.jointIndex(name)].movable_index;
+        target[k] = q0[k] + 0.1 * std::sin(2 * M_PI * 0.27 * t + k);
+      }
+      world.setPositionTargets(target);
+    }
+    world.step();
+    ++step;
+  }
+  if (!world.jointPositions().allFinite()) state.SkipWithError("non-finite state");
+  const auto& c = world.stepCounts();
+  state.counters["shortcut_fraction"] =
+      static_cast<double>(c.shortcut) / std::max(1L, c.shortcut + c.solved);
+}
+BENCHMARK(BM_IcubPhysicsStepTorsoArmTracking)->Arg(0)->Arg(1);

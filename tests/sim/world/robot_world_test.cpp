@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <btBulletCollisionCommon.h>
+
 #include <cstring>
 #include <random>
 
@@ -130,4 +132,112 @@ TEST(RobotWorld, LockedJointsStayAndTheRestMatchesFk) {
   for (std::size_t l = 0; l < X_RL.size(); ++l)
     EXPECT_LT(((p.X_WR * X_RL[l]).translation() - X_WL[l].translation()).norm(), 1e-9)
         << m.links[l].name;
+}
+
+namespace {
+// The circle scenario's world: the torso and the left arm move (10 joints), the rest is
+// locked; the targets move like a 50 Hz position-direct stream.
+struct TrackingRun {
+  explicit TrackingRun(bool shortcut) : world(icub(), params(shortcut)) {
+    world.resetJointPositions(start());
+  }
+  static WorldParams params(bool shortcut) {
+    WorldParams p;
+    p.servo_shortcut = shortcut;
+    for (const auto& name : icub().positionNames())
+      if (!moving(name)) p.locked_joints[name] = 0.0;
+    return p;
+  }
+  static bool moving(const std::string& name) {
+    return name.rfind("torso_", 0) == 0 ||
+           (name.rfind("l_", 0) == 0 && name != "l_eye_pan" && name.find("hand") == name.npos);
+  }
+  static Eigen::VectorXd start() {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(icub().numPositions());
+    q[index(icub(), "l_shoulder_pitch")] = -0.5;
+    q[index(icub(), "l_shoulder_roll")] = 0.45;
+    q[index(icub(), "l_elbow")] = 1.35;
+    return q;
+  }
+  // Targets along slow sines of a few degrees, a new one every 20 steps.
+  Eigen::VectorXd target(int step) const {
+    const double t = 0.02 * (step / 20);
+    Eigen::VectorXd q = start();
+    for (int k = 0; k < q.size(); ++k)
+      if (moving(icub().joints[icub().movable[k]].name))
+        q[k] += 0.15 * std::sin(2 * M_PI * 0.3 * t + k);
+    return q;
+  }
+  RobotWorld world;
+};
+}  // namespace
+
+// The shortcut sets the velocities that Bullet's exact solve would give when no servo
+// saturates: stepped side by side with the same targets, the two worlds agree at every
+// step, and both kinds of step occur (the torso saturates after each new target).
+TEST(RobotWorld, ServoShortcutMatchesBulletsConstraintSolve) {
+  TrackingRun fast(true), solved(false);
+  double worst_q = 0, worst_v = 0;
+  for (int i = 0; i < 3000; ++i) {
+    if (i % 20 == 0) {
+      fast.world.setPositionTargets(fast.target(i));
+      solved.world.setPositionTargets(solved.target(i));
+    }
+    fast.world.step();
+    solved.world.step();
+    worst_q = std::max(
+        worst_q,
+        (fast.world.jointPositions() - solved.world.jointPositions()).cwiseAbs().maxCoeff());
+    worst_v = std::max(
+        worst_v,
+        (fast.world.jointVelocities() - solved.world.jointVelocities()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_q, 1e-12);
+  EXPECT_LT(worst_v, 1e-10);
+  EXPECT_EQ(solved.world.stepCounts().shortcut, 0);
+  EXPECT_GT(fast.world.stepCounts().shortcut, 1000);
+  EXPECT_GT(fast.world.stepCounts().solved, 100);
+  // and the motion is real: the joints travelled
+  EXPECT_GT((fast.world.jointPositions() - TrackingRun::start()).cwiseAbs().maxCoeff(), 0.05);
+}
+
+// A joint outside its limits (a reset may put it there) is left to Bullet's limit rows.
+TEST(RobotWorld, ServoShortcutLeavesAJointPastItsLimitToBullet) {
+  TrackingRun run(true);
+  Eigen::VectorXd q = TrackingRun::start();
+  const kin::Joint& elbow = icub().joints[icub().jointIndex("l_elbow")];
+  q[elbow.movable_index] = elbow.upper + 0.05;
+  run.world.resetJointPositions(q);
+  run.world.setPositionTargets(q);
+  for (int i = 0; i < 5; ++i) run.world.step();
+  EXPECT_EQ(run.world.stepCounts().shortcut, 0);
+  EXPECT_EQ(run.world.stepCounts().solved, 5);
+  EXPECT_LT(run.world.jointPositions()[elbow.movable_index], elbow.upper + 0.05);
+}
+
+// A body with contact response touching the robot adds contact rows to Bullet's solve: the
+// shortcut must leave those steps to Bullet (the human's capsules, without response, don't).
+TEST(RobotWorld, ServoShortcutLeavesContactsWithResponseToBullet) {
+  TrackingRun run(true);
+  std::vector<Eigen::Isometry3d> X_WL;
+  run.world.linkPoses(X_WL);
+  const Eigen::Vector3d p_WH = X_WL[icub().linkIndex("l_forearm")].translation();
+  btBoxShape box(btVector3(0.05, 0.05, 0.05));
+  btCollisionObject obstacle;
+  obstacle.setCollisionShape(&box);
+  obstacle.getWorldTransform().setOrigin(btVector3(p_WH.x(), p_WH.y(), p_WH.z()));
+  // without response, the box is only sensed
+  obstacle.setCollisionFlags(obstacle.getCollisionFlags() |
+                             btCollisionObject::CF_NO_CONTACT_RESPONSE);
+  run.world.collisionWorld().addCollisionObject(&obstacle);
+  for (int i = 0; i < 10; ++i) run.world.step();
+  EXPECT_EQ(run.world.stepCounts().shortcut, 10);
+  EXPECT_GT(run.world.collisionWorld().getDispatcher()->getNumManifolds(), 0);
+  // with response, it pushes the forearm
+  obstacle.setCollisionFlags(obstacle.getCollisionFlags() &
+                             ~btCollisionObject::CF_NO_CONTACT_RESPONSE);
+  for (int i = 0; i < 10; ++i) run.world.step();
+  EXPECT_EQ(run.world.stepCounts().shortcut, 10);
+  EXPECT_EQ(run.world.stepCounts().solved, 10);
+  run.world.collisionWorld().removeCollisionObject(&obstacle);
 }
