@@ -10,6 +10,11 @@
 # <name>_tests holding every TESTS file (tests mirror the sources file for file),
 # and one benchmark binary bench_<name>. The library's include root is the
 # repository, so headers are included as "core/pps/activation.hpp".
+# The main of every test binary (tests/support/test_main.cpp): one temporary folder per
+# test process.
+add_library(ppsbed_test_main STATIC ${CMAKE_CURRENT_LIST_DIR}/../tests/support/test_main.cpp)
+target_link_libraries(ppsbed_test_main PUBLIC GTest::gtest)
+
 function(ppsbed_add_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;TESTS;TEST_DEPS;BENCHMARKS;LABELS" ${ARGN})
   set(lib ppsbed_${name})
@@ -35,7 +40,7 @@ function(ppsbed_add_module name)
       list(APPEND test_files ${PROJECT_SOURCE_DIR}/tests/${rel}/${t})
     endforeach()
     add_executable(${name}_tests ${test_files})
-    target_link_libraries(${name}_tests PRIVATE ${lib} ${M_TEST_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+    target_link_libraries(${name}_tests PRIVATE ${lib} ${M_TEST_DEPS} ppsbed_test_main GTest::gmock)
     if(NOT M_LABELS)
       set(M_LABELS unit)
     endif()

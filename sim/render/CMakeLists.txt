@@ -20,7 +20,7 @@ add_executable(render_unit_tests
   ${PROJECT_SOURCE_DIR}/tests/sim/render/ground_truth_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/sim/render/environment_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/sim/render/head_kinematics_test.cpp)
-target_link_libraries(render_unit_tests PRIVATE ppsbed_render GTest::gtest GTest::gtest_main)
+target_link_libraries(render_unit_tests PRIVATE ppsbed_render ppsbed_test_main)
 gtest_discover_tests(render_unit_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60

@@ -8,7 +8,7 @@ endif()
 
 add_executable(tools_unit_tests
   sweep_test.cpp sweep_badinput_test.cpp catalog_test.cpp process_test.cpp digest_test.cpp progress_test.cpp)
-target_link_libraries(tools_unit_tests PRIVATE ppsbed_batch GTest::gtest GTest::gtest_main)
+target_link_libraries(tools_unit_tests PRIVATE ppsbed_batch ppsbed_test_main)
 gtest_discover_tests(tools_unit_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60
@@ -16,7 +16,7 @@ gtest_discover_tests(tools_unit_tests
 
 add_executable(tools_cli_tests
   cli_test_util.cpp cli_badinput_test.cpp batch_test.cpp regress_test.cpp plot_test.cpp disk_full_test.cpp)
-target_link_libraries(tools_cli_tests PRIVATE ppsbed_batch ppsbed::opencv GTest::gtest GTest::gtest_main)
+target_link_libraries(tools_cli_tests PRIVATE ppsbed_batch ppsbed::opencv ppsbed_test_main)
 target_compile_definitions(tools_cli_tests PRIVATE PPSBED_EXE="$<TARGET_FILE:ppsbed>")
 add_dependencies(tools_cli_tests ppsbed)
 gtest_discover_tests(tools_cli_tests

@@ -13,7 +13,7 @@ if(NOT PPSBED_UNIT_ONLY)
   add_executable(keypoints_integration_tests ${kp_tests}/onnx_conversion_test.cpp
     ${kp_tests}/blazepose_test.cpp)
   target_link_libraries(keypoints_integration_tests PRIVATE ppsbed_keypoints nlohmann_json::nlohmann_json
-    GTest::gtest GTest::gtest_main)
+    ppsbed_test_main)
   gtest_discover_tests(keypoints_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
 
@@ -50,7 +50,7 @@ function(ppsbed_keypoints_render_test)
   add_executable(keypoints_render_tests
     ${PROJECT_SOURCE_DIR}/tests/core/perception/keypoints/blazepose_render_test.cpp)
   target_link_libraries(keypoints_render_tests PRIVATE ppsbed_keypoints ppsbed_render ppsbed_human
-    GTest::gtest GTest::gtest_main)
+    ppsbed_test_main)
   gtest_discover_tests(keypoints_render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
   # Not a test: measures BlazePose's hip/shoulder offsets on a calibration set of renders

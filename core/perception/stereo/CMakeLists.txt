@@ -16,7 +16,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/sim/render/CMakeLists.txt
     ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/stereo_render_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/stereo_mannequin_test.cpp)
   target_link_libraries(stereo_integration_tests PRIVATE ppsbed_stereo ppsbed_render
-    ppsbed_human ppsbed_kinematics GTest::gtest GTest::gtest_main)
+    ppsbed_human ppsbed_kinematics ppsbed_test_main)
   gtest_discover_tests(stereo_integration_tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60

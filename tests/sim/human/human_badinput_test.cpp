@@ -19,7 +19,7 @@ namespace {
 namespace cfg = core::config;
 
 std::string tempFile(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("ppsbed_human_" + name);
+  const auto p = std::filesystem::path(testing::TempDir()) / ("ppsbed_human_" + name);
   std::ofstream(p) << text;
   return p.string();
 }

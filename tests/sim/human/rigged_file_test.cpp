@@ -75,7 +75,7 @@ std::string exportProcedural(const Mannequin& m, const std::string& file) {
     if (!children[j + 1].empty())
       nodes[j]->addChildren(static_cast<unsigned>(children[j + 1].size()), children[j + 1].data());
   Assimp::Exporter ex;
-  const std::string path = (std::filesystem::temp_directory_path() / file).string();
+  const std::string path = (std::filesystem::path(testing::TempDir()) / file).string();
   EXPECT_EQ(ex.Export(scene.get(), "gltf2", path), aiReturn_SUCCESS) << ex.GetErrorString();
   return path;
 }
@@ -84,7 +84,7 @@ TEST(RiggedFile, ExportedProceduralBodyPosesLikeTheOriginal) {
   const Mannequin original = Mannequin::procedural(1.6);
   const std::string model = exportProcedural(original, "ppsbed_rigged_test.gltf");
   const std::string map =
-      (std::filesystem::temp_directory_path() / "ppsbed_rigged_map.yaml").string();
+      (std::filesystem::path(testing::TempDir()) / "ppsbed_rigged_map.yaml").string();
   {
     std::ofstream f(map);
     f << "bones:\n";

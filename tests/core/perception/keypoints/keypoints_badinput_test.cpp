@@ -27,7 +27,8 @@ std::string messageOf(const std::function<void()>& f) {
 }
 
 fs::path tempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ppsbed_kp_" + name + "_" + std::to_string(::getpid()));
+  fs::path d =
+      fs::path(testing::TempDir()) / ("ppsbed_kp_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
