@@ -523,6 +523,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
                      {"opencv", CV_VERSION},
                      {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION,
                                            EIGEN_MINOR_VERSION)}};
+  // How the physics steps were taken (sim/world/README.md, the servo shortcut).
+  out["physics"] = {{"steps", world.stepCounts().shortcut + world.stepCounts().solved},
+                    {"servo_shortcut_steps", world.stepCounts().shortcut}};
   // Wall-clock figures: the only values that differ between two runs of the same inputs.
   out["real_time_factor"] = result.real_time_factor;
   out["timing"] = {{"wall_time_s", wall},
