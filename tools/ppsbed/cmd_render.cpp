@@ -4,7 +4,8 @@
 // depth_right.tiff, overview.png and keypoints.json (the human's true keypoints projected
 // into both images, with visibility). The human is posed by the scenario's motion at T; the
 // robot stands at the scenario's initial joints and head angles (its controlled motion up
-// to T is what `ppsbed run` simulates).
+// to T is what `ppsbed run` simulates) — or, with `--run DIR`, at the joints that run
+// measured at T (timeseries.csv; DIR/config.yaml is the scenario unless one is given).
 // `--robot-only` renders the robot in its room at joint values given on the command line,
 // without a scenario and without a human.
 #ifdef PPSBED_HAVE_RENDER
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,7 @@ struct Options {
   bool no_room = false;
   std::string platform = "auto";
   std::vector<std::string> sets;  // scenario overrides a.b=value
+  std::string run_dir;            // a run's folder: its measured joints at T
 };
 
 constexpr double kDeg = M_PI / 180.0;
@@ -85,6 +88,65 @@ void writeKeypoints(const render::StereoRender& frame, const Eigen::Isometry3d& 
   std::filesystem::rename(tmp, path);
 }
 
+// Sets q to the joints a run measured at the last control period at or before `at`: the
+// q_<joint> columns of DIR/timeseries.csv.
+void jointsOfRun(const std::string& dir, double at, const kin::RobotModel& robot,
+                 Eigen::VectorXd& q) {
+  const std::string path = dir + "/timeseries.csv";
+  std::ifstream in(path);
+  if (!in) throw ppsbed::cli::UsageError("render: --run '" + dir + "': no " + path);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  if (header.empty() || header[0] != "t")
+    throw ppsbed::cli::UsageError("render: " + path + ": expected a header starting with 't'");
+  std::vector<std::pair<std::size_t, int>> columns;  // CSV column → robot position index
+  for (std::size_t c = 1; c < header.size(); ++c) {
+    if (header[c].rfind("q_", 0) != 0) continue;
+    const std::string joint = header[c].substr(2);
+    int index = -1;
+    for (const kin::Joint& j : robot.joints)
+      if (j.name == joint) index = j.movable_index;
+    if (index < 0)
+      throw ppsbed::cli::UsageError("render: " + path + ": column '" + header[c] +
+                                    "' names no revolute joint of " + robot.source);
+    columns.emplace_back(c, index);
+  }
+  if (columns.empty()) throw ppsbed::cli::UsageError("render: " + path + ": no q_<joint> columns");
+  std::vector<std::string> chosen;
+  double first_t = NAN, last_t = NAN;
+  for (int row = 2; std::getline(in, line); ++row) {
+    std::vector<std::string> cells = split(line);
+    double t = NAN;
+    try {
+      t = std::stod(cells.at(0));
+    } catch (const std::exception&) {
+      throw ppsbed::cli::UsageError(path + ":" + std::to_string(row) + ": expected a time in 't'");
+    }
+    if (std::isnan(first_t)) first_t = t;
+    last_t = t;
+    if (t <= at + 1e-9) chosen = std::move(cells);
+  }
+  if (chosen.empty() || at > last_t + 0.05)
+    throw ppsbed::cli::UsageError("render: --at " + std::to_string(at) + " is outside the run '" +
+                                  dir + "' (" + std::to_string(first_t) + " to " +
+                                  std::to_string(last_t) + " s)");
+  for (const auto& [c, index] : columns) {
+    try {
+      q[index] = std::stod(chosen.at(c));
+    } catch (const std::exception&) {
+      throw ppsbed::cli::UsageError("render: " + path + ": no number in column '" + header[c] +
+                                    "' at t = " + chosen[0]);
+    }
+  }
+}
+
 void report(const render::StereoRenderer& renderer, const ppsbed::core::CameraIntrinsics& k,
             const std::string& out) {
   std::cout << "rendered " << k.width << "x" << k.height << " stereo pair ("
@@ -97,7 +159,8 @@ void runScenario(const Options& o) {
 #ifdef PPSBED_HAVE_SCENARIOS
   namespace sc = ppsbed::scenarios;
   namespace hu = ppsbed::sim::human;
-  const sc::Scenario s = sc::loadScenario(o.scenario, o.sets);
+  const sc::Scenario s =
+      sc::loadScenario(o.scenario.empty() ? o.run_dir + "/config.yaml" : o.scenario, o.sets);
   if (!(o.at >= 0.0 && o.at <= s.duration_s)) {
     throw ppsbed::cli::UsageError("render: --at " + std::to_string(o.at) +
                                   " is outside the scenario '" + s.file + "' (0 to " +
@@ -116,6 +179,7 @@ void runScenario(const Options& o) {
   }
   render::HeadAngles head{s.head[0], s.head[1], s.head[2], s.head[3], s.head[4], s.head[5]};
   render::setHeadJoints(robot, head, q);
+  if (!o.run_dir.empty()) jointsOfRun(o.run_dir, o.at, robot, q);
 
   const YAML::Node human_node = sc::section(s, "human");
   hu::Mannequin mannequin = hu::Mannequin::load(hu::mannequinSpec(human_node, s.file, s.base_dir));
@@ -164,9 +228,12 @@ void runScenario(const Options& o) {
 
 void run(const Options& o) {
   if (o.out.empty()) throw ppsbed::cli::UsageError("render: --out DIR is required");
+  if (o.robot_only && !o.run_dir.empty())
+    throw ppsbed::cli::UsageError("render: --robot-only and --run exclude each other");
   if (!o.robot_only) {
-    if (o.scenario.empty()) {
-      throw ppsbed::cli::UsageError("render: give SCENARIO.yaml --at T, or --robot-only");
+    if (o.scenario.empty() && o.run_dir.empty()) {
+      throw ppsbed::cli::UsageError(
+          "render: give SCENARIO.yaml --at T, --run DIR --at T, or --robot-only");
     }
     runScenario(o);
     return;
@@ -235,6 +302,9 @@ void setup(CLI::App& app) {
   app.add_option("--at", o->at, "sim time of the frame (s)")->capture_default_str();
   app.add_option("--set", o->sets, "override a scenario key: a.b=value (repeatable)")->take_all();
   app.add_option("--out", o->out, "output folder")->required();
+  app.add_option("--run", o->run_dir,
+                 "a run's folder: the robot at the joints it measured at T (its config.yaml is "
+                 "the scenario unless one is given)");
   app.add_flag("--robot-only", o->robot_only,
                "no scenario: the robot in its room at the given joints");
   app.add_option("--urdf", o->urdf, "robot model")->capture_default_str();
