@@ -1,6 +1,9 @@
 // One 1 kHz physics step of the iCub world (23 position-direct joints, gravity on).
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
+
 #include "sim/world/robot_world.hpp"
 
 namespace kin = ppsbed::core::kinematics;
@@ -14,6 +17,26 @@ void stepWhileTimed(benchmark::State& state, ppsbed::sim::world::RobotWorld& wor
   for (auto _ : state) world.step();
   if (!world.jointPositions().allFinite()) state.SkipWithError("non-finite state");
 }
+
+// A world in which only the joints of `moving_deg` move, reset to those angles (deg); the
+// rest is locked at 0.
+std::unique_ptr<ppsbed::sim::world::RobotWorld> movingOnly(
+    const kin::RobotModel& m, const std::map<std::string, double>& moving_deg,
+    ppsbed::sim::world::WorldParams p = {}) {
+  for (const auto& name : m.positionNames())
+    if (!moving_deg.count(name)) p.locked_joints[name] = 0.0;
+  auto world = std::make_unique<ppsbed::sim::world::RobotWorld>(m, p);
+  Eigen::VectorXd q = world->jointPositions();
+  for (const auto& [name, deg] : moving_deg)
+    q[m.joints[m.jointIndex(name)].movable_index] = deg * M_PI / 180;
+  world->resetJointPositions(q);
+  return world;
+}
+
+const std::map<std::string, double> kArmStartDeg{
+    {"l_shoulder_pitch", -27.8}, {"l_shoulder_roll", 24.9}, {"l_shoulder_yaw", -1.8},
+    {"l_elbow", 77.5},           {"l_wrist_prosup", -16.3}, {"l_wrist_pitch", 6.5},
+    {"l_wrist_yaw", 21.7}};
 
 }  // namespace
 
@@ -46,21 +69,11 @@ BENCHMARK(BM_IcubPhysicsStepArmOnly);
 // joint limits.
 static void BM_IcubPhysicsStepArmOnlyMidRange(benchmark::State& state) {
   const kin::RobotModel m = icub();
-  ppsbed::sim::world::WorldParams p;
-  const std::map<std::string, double> arm_deg{
-      {"l_shoulder_pitch", -27.8}, {"l_shoulder_roll", 24.9}, {"l_shoulder_yaw", -1.8},
-      {"l_elbow", 77.5},           {"l_wrist_prosup", -16.3}, {"l_wrist_pitch", 6.5},
-      {"l_wrist_yaw", 21.7}};
-  for (const auto& name : m.positionNames())
-    if (!arm_deg.count(name)) p.locked_joints[name] = 0.0;
-  ppsbed::sim::world::RobotWorld world(m, p);
-  Eigen::VectorXd q = world.jointPositions();
-  for (const auto& [name, deg] : arm_deg)
-    q[m.joints[m.jointIndex(name)].movable_index] = deg * M_PI / 180;
-  world.resetJointPositions(q);
+  auto world = movingOnly(m, kArmStartDeg);
+  Eigen::VectorXd q = world->jointPositions();
   q[m.joints[m.jointIndex("l_elbow")].movable_index] += 0.2;
-  world.setPositionTargets(q);
-  stepWhileTimed(state, world);
+  world->setPositionTargets(q);
+  stepWhileTimed(state, *world);
 }
 BENCHMARK(BM_IcubPhysicsStepArmOnlyMidRange);
 
@@ -71,24 +84,17 @@ static void BM_IcubPhysicsStepTorsoArmTracking(benchmark::State& state) {
   const kin::RobotModel m = icub();
   ppsbed::sim::world::WorldParams p;
   p.servo_shortcut = state.range(0) != 0;
-  const std::map<std::string, double> moving_deg{
-      {"torso_pitch", 0.0},        {"torso_roll", 0.0},       {"torso_yaw", 0.0},
-      {"l_shoulder_pitch", -27.8}, {"l_shoulder_roll", 24.9}, {"l_shoulder_yaw", -1.8},
-      {"l_elbow", 77.5},           {"l_wrist_prosup", -16.3}, {"l_wrist_pitch", 6.5},
-      {"l_wrist_yaw", 21.7}};
-  for (const auto& name : m.positionNames())
-    if (!moving_deg.count(name)) p.locked_joints[name] = 0.0;
-  ppsbed::sim::world::RobotWorld world(m, p);
-  Eigen::VectorXd q0 = world.jointPositions();
-  for (const auto& [name, deg] : moving_deg)
-    q0[m.joints[m.jointIndex(name)].movable_index] = deg * M_PI / 180;
-  world.resetJointPositions(q0);
+  std::map<std::string, double> moving_deg = kArmStartDeg;
+  for (const char* torso : {"torso_pitch", "torso_roll", "torso_yaw"}) moving_deg[torso] = 0.0;
+  auto world_ptr = movingOnly(m, moving_deg, p);
+  ppsbed::sim::world::RobotWorld& world = *world_ptr;
+  const Eigen::VectorXd q0 = world.jointPositions();
   Eigen::VectorXd target = q0;
   long step = 0;
   for (auto _ : state) {
     if (step % 20 == 0) {
       const double t = 0.001 * step;
-      for (const auto& [name, deg] : moving_deg) {
+      for (const auto& [name, unused] : moving_deg) {
         const int k = m.joints[m.jointIndex(name)].movable_index;
         target[k] = q0[k] + 0.1 * std::sin(2 * M_PI * 0.27 * t + k);
       }
