@@ -1,5 +1,8 @@
 #include "scenarios/frame_perception.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <stdexcept>
 
 #include "scenarios/stage_timer.hpp"
@@ -19,6 +22,11 @@ FrameResult FramePerception::run(FrameJob& job) {
   if (parallel_) {
     // The disparity needs no keypoints: it runs on a second thread beside the network.
     auto disparity = std::async(std::launch::async, [&] {
+      // The network is the critical path (each frame's ROI comes from the last frame's
+      // landmarks); the disparity has until the frame's release to finish. On two cores the
+      // two compete, so the disparity yields (nice +10): ~3 % more real-time factor in the
+      // full-perception runs, same bytes. A refusal only costs that speed.
+      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
       const auto t0 = Clock::now();
       stereo_.prepare(job.frame);
       return seconds(t0, Clock::now());
