@@ -39,7 +39,7 @@ void run(const RunArgs& a) {
   o.quiet = a.quiet;
   const sc::RunResult r = sc::runScenario(s, o);
   std::cout << fmt::format(
-      "{}: {:.1f} s simulated in {:.2f} s ({:.1f}x real time; setup {:.2f} s); min clearance "
+      "{}: {:.1f} s simulated in {:.2f} s ({:.3g}x real time; setup {:.2f} s); min clearance "
       "{:.3f} m; {} contact(s); results in {}\n",
       s.name, r.sim_time_s, r.stages.loop, r.real_time_factor, r.stages.setup, r.min_clearance_m,
       r.contacts, r.out_dir);
