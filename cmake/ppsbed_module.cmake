@@ -1,3 +1,8 @@
+# The main of every test binary (tests/support/test_main.cpp): one temporary folder per
+# test process.
+add_library(ppsbed_test_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_main.cpp)
+target_link_libraries(ppsbed_test_main PUBLIC GTest::gtest)
+
 # ppsbed_add_module(<name>
 #     SOURCES <files...>            library sources, relative to the calling folder
 #     DEPS <targets...>             libraries it links (public)
@@ -10,11 +15,6 @@
 # <name>_tests holding every TESTS file (tests mirror the sources file for file),
 # and one benchmark binary bench_<name>. The library's include root is the
 # repository, so headers are included as "core/pps/activation.hpp".
-# The main of every test binary (tests/support/test_main.cpp): one temporary folder per
-# test process.
-add_library(ppsbed_test_main STATIC ${CMAKE_CURRENT_LIST_DIR}/../tests/support/test_main.cpp)
-target_link_libraries(ppsbed_test_main PUBLIC GTest::gtest)
-
 function(ppsbed_add_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;TESTS;TEST_DEPS;BENCHMARKS;LABELS" ${ARGN})
   set(lib ppsbed_${name})

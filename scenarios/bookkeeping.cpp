@@ -75,8 +75,10 @@ void Bookkeeping::record(const TickInputs& in) {
       log_.event(in.t, "physics_contact_end", std::string(core::kHumanPartNames[h]));
   touching_ = now;
   log_.tick(rec);
-  timing_.write(fmt::format("{:.6f},{:.9f},{:.9f},{:.9f},{:.9f}\n", in.t, in.step.solve_time_s,
-                            in.frame_render_s, in.frame_keypoints_s, in.frame_stereo_s));
+  timing_row_.clear();
+  fmt::format_to(std::back_inserter(timing_row_), "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f}\n", in.t,
+                 in.step.solve_time_s, in.frame_render_s, in.frame_keypoints_s, in.frame_stereo_s);
+  timing_.write(std::string_view(timing_row_.data(), timing_row_.size()));
 }
 
 }  // namespace ppsbed::scenarios

@@ -6,6 +6,7 @@
 // The copies live in a preallocated ring of TickInputs: the main thread fills next(), then
 // submit(); nothing is allocated per control period on the main thread. With parallel off
 // the bookkeeping runs inline in submit() (the same bytes).
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
@@ -63,6 +64,7 @@ class Bookkeeping {
   sim::clearance::ClearanceProbe& probe_;
   RunLog& log_;
   AtomicFile& timing_;
+  fmt::memory_buffer timing_row_;  // the timing.csv row, reused (no allocation per period)
   const std::vector<std::string>& joint_names_;
   const SafetyParams& safety_;
   double &clearance_s_, &log_s_;

@@ -9,11 +9,10 @@
 // capture time plus the perception latency) and before submitting the next one, which is
 // what bounds the overlap: with a latency of one camera period the network of frame f runs
 // while the simulation advances to frame f + 1 and renders it.
-#include <future>
-
 #include "core/msg/messages.hpp"
 #include "core/perception/keypoints/estimator.hpp"
 #include "core/perception/stereo/stereo_pipeline.hpp"
+#include "scenarios/serial_worker.hpp"
 
 namespace ppsbed::scenarios {
 
@@ -35,30 +34,33 @@ struct FrameResult {
 class FramePerception {
  public:
   // The stages stay owned by the caller and must outlive this object. With parallel off,
-  // submit() does the whole frame on the calling thread.
+  // submit() does the whole frame on the calling thread. Destruction waits for a frame still
+  // in flight.
   FramePerception(core::keypoints::Keypoints2DEstimator& estimator,
                   core::stereo::StereoPipeline& stereo, bool parallel);
-  ~FramePerception();  // waits for a frame still in flight
   FramePerception(const FramePerception&) = delete;
   FramePerception& operator=(const FramePerception&) = delete;
 
   // Starts a frame; the previous one must have been collected (std::logic_error if not).
   void submit(FrameJob job);
   bool pending() const { return pending_; }
-  double pendingTime() const { return pending_t_; }
+  double pendingTime() const { return job_.frame.t; }
   // Waits for the submitted frame and returns its result; rethrows what a stage threw.
   FrameResult collect();
 
  private:
-  FrameResult run(FrameJob& job);
+  void runNetworkAndFinish();
 
   core::keypoints::Keypoints2DEstimator& estimator_;
   core::stereo::StereoPipeline& stereo_;
   bool parallel_;
   bool pending_ = false;
-  double pending_t_ = 0.0;
-  std::future<FrameResult> job_;
-  FrameResult serial_result_;
+  FrameJob job_;        // the frame in flight
+  FrameResult result_;  // its result, complete once network_ has drained
+  // Two persistent threads: the disparity beside the network. Declared last, so that they
+  // are joined before the job and result they work on go.
+  SerialWorker disparity_;
+  SerialWorker network_;
 };
 
 }  // namespace ppsbed::scenarios

@@ -258,7 +258,6 @@ void RunLog::event(double t, const std::string& kind, const std::string& detail)
   std::string line = fmt::format("{:.6f},{},{}\n", t, kind, d);
   std::lock_guard<std::mutex> lock(events_mutex_);
   events_buffer_.emplace_back(t, std::move(line));
-  ++events_count_;
 }
 
 double RunLog::minClearance() const {
@@ -327,7 +326,7 @@ nlohmann::ordered_json RunLog::finish(double sim_time) {
   }
   s["iso15066"] = {{"time_below_protective_separation_s", below}, {"min_margin_m", margin}};
   s["control"] = {{"fallbacks", solver_failures_}};
-  s["events"] = events_count_;
+  s["events"] = static_cast<int>(events_buffer_.size());
   return s;
 }
 

@@ -68,7 +68,6 @@ class RunLog {
   std::vector<double> ee_error_, ee_error_ref_;
   int solver_failures_ = 0;
   int ticks_ = 0;
-  int events_count_ = 0;
   std::vector<std::pair<double, std::string>> events_buffer_;  // (t, csv line)
   std::mutex events_mutex_;
   int active_ticks_[core::kNumSkinParts] = {};

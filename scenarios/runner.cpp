@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgproc.hpp>
@@ -23,7 +22,6 @@
 #include "scenarios/bookkeeping.hpp"
 #include "scenarios/frame_perception.hpp"
 #include "scenarios/run_log.hpp"
-#include "scenarios/safety.hpp"
 #include "scenarios/stage_timer.hpp"
 #include "sim/clearance/clearance.hpp"
 #include "sim/clearance/human_colliders.hpp"
@@ -234,7 +232,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   std::optional<Eigen::Vector3d> last_elbow_p;
   sim::render::StereoRender render_out;
   cv::Mat video_frame;
-  std::string lost_state = "";
+  bool person_lost = false;  // the network's last frame found nobody
   int progress_next = 1;
   double frame_render = 0, frame_keypoints = 0, frame_stereo = 0;
 
@@ -295,12 +293,11 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     times.stereo += r.stereo_s;
     frame_keypoints = r.keypoints_s;
     frame_stereo = r.stereo_s;
-    const std::string state =
-        r.keypoints.status == core::keypoints::KeypointsStatus::kOk ? "" : "no person in view";
-    if (state != lost_state) {
-      log.event(r.t, state.empty() ? "person_found" : "person_lost",
-                state.empty() ? "keypoints found" : state);
-      lost_state = state;
+    const bool lost = r.keypoints.status != core::keypoints::KeypointsStatus::kOk;
+    if (lost != person_lost) {
+      log.event(r.t, lost ? "person_lost" : "person_found",
+                lost ? "no person in view" : "keypoints found");
+      person_lost = lost;
     }
     if (r.report.status != core::stereo::FrameStatus::kOk &&
         r.report.status != core::stereo::FrameStatus::kNoKeypoints)

@@ -380,10 +380,10 @@ Rig fitMakeHumanRig(const RawMesh& raw) {
     const Eigen::Vector3d shoulder =
         glenohumeralCentre(mesh, axis, shoulderOnArmAxis(mesh, axis, H), H, sg);
     wrist = wristCentre(mesh, elbow, tip, wrist, H, sg);
-    const Joint js = side == 0 ? Joint::kLeftShoulder : Joint::kRightShoulder;
-    J(js) = shoulder;
-    J(side == 0 ? Joint::kLeftElbow : Joint::kRightElbow) = elbow;
-    J(side == 0 ? Joint::kLeftWrist : Joint::kRightWrist) = wrist;
+    const LimbJoints limb = limbJoints(side == 0);
+    J(limb.shoulder) = shoulder;
+    J(limb.elbow) = elbow;
+    J(limb.wrist) = wrist;
     S(side == 0 ? Site::kLeftHandTip : Site::kRightHandTip) = tip;
   }
   placeKeypointSites(m);

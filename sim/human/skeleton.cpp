@@ -132,11 +132,12 @@ void placeKeypointSites(SkeletonModel& m) {
   auto site = [&](Site s) -> Eigen::Vector3d& { return m.sites[static_cast<int>(s)]; };
   for (double sg : {1.0, -1.0}) {
     const bool left = sg > 0;
+    const LimbJoints limb = limbJoints(left);
     site(left ? Site::kLeftShoulderKeypoint : Site::kRightShoulderKeypoint) =
-        m.bind[idx(left ? Joint::kLeftShoulder : Joint::kRightShoulder)] +
+        m.bind[idx(limb.shoulder)] +
         Eigen::Vector3d(0, -sg * kShoulderKeypointMedial * H, kShoulderKeypointUp * H);
     site(left ? Site::kLeftHipKeypoint : Site::kRightHipKeypoint) =
-        m.bind[idx(left ? Joint::kLeftHip : Joint::kRightHip)] +
+        m.bind[idx(limb.hip)] +
         Eigen::Vector3d(0, sg * kHipKeypointLateral * H, kHipKeypointUp * H);
   }
 }

@@ -41,6 +41,12 @@ Eigen::Isometry3d fromBt(const btTransform& t) {
 // joints by design); other bodies of the world may collide with it.
 constexpr int kRobotGroup = kRobotCollisionGroup;
 constexpr int kRobotMask = ~kRobotGroup;
+
+// The most a joint's servo may push in one step: its effort limit (40 N·m if the URDF gives
+// none) over the step.
+double maxImpulse(const kin::Joint& j, double dt) {
+  return (j.effort_limit > 0 ? j.effort_limit : 40.0) * dt;
+}
 }  // namespace
 
 struct RobotWorld::Impl {
@@ -70,10 +76,15 @@ struct RobotWorld::Impl {
   // The servo shortcut's model and workspace, indexed by Bullet link (= degree of freedom).
   ChainDynamicsModel chain;
   ChainDynamicsScratch chain_scratch;
-  std::vector<double> max_impulse, lower, upper;  // per Bullet link: N·m·s, rad, rad
   Eigen::VectorXd q_bt, v_bt, vdot_bt, v_servo, tau;
   mutable btAlignedObjectArray<btQuaternion> scratch_q;  // Bullet's forwardKinematics workspace
   mutable btAlignedObjectArray<btVector3> scratch_m;
+
+  // One step by the servo shortcut (robot_world.hpp), from q_bt and v_servo; false, with
+  // nothing changed but the contacts, where it does not apply.
+  bool shortcutStep(const kin::RobotModel& model, double dt);
+  // Whether a contact point joins a robot link to a body with contact response.
+  bool contactConstrainsRobot() const;
 };
 
 RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
@@ -155,14 +166,13 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
   I.body_link = body_of;
   I.body = std::make_unique<btMultiBody>(n_bodies, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true,
                                          /*canSleep=*/false);
-  I.body->setBaseWorldTransform(toBt(params.X_WR * X_BC[0]));
-  I.dof_link.assign(model.numPositions(), -1);
   I.chain.X_WB = params.X_WR * X_BC[0];
+  I.body->setBaseWorldTransform(toBt(I.chain.X_WB));
+  I.dof_link.assign(model.numPositions(), -1);
   I.chain.gravity_W = params.gravity_W;
+  // Bodies in Bullet link order, which follows the model's (depth-first) link order: every
+  // parent precedes its children, as chain_dynamics.hpp needs.
   I.chain.bodies.resize(n_bodies);
-  I.max_impulse.resize(n_bodies);
-  I.lower.resize(n_bodies);
-  I.upper.resize(n_bodies);
   for (const kin::Joint& j : model.joints) {
     if (j.type != kin::JointType::kRevolute || isLocked(j)) continue;
     const int c = j.child_link, p = j.parent_link;
@@ -182,13 +192,6 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     cb.X_JC = X_CcJ.inverse();
     cb.mass = mass[c];
     cb.inertia_C = principal[c];
-    // Bullet's featherstone sweep needs parents first too; the URDF's link order gives that.
-    if (cb.parent >= I.bt_index[c])
-      throw kin::ModelError(model.source + ": link '" + model.links[c].name +
-                            "' comes before its parent in the URDF's link order");
-    I.max_impulse[I.bt_index[c]] = (j.effort_limit > 0 ? j.effort_limit : 40.0) * params.time_step;
-    I.lower[I.bt_index[c]] = j.lower;
-    I.upper[I.bt_index[c]] = j.upper;
   }
   for (auto* x : {&I.q_bt, &I.v_bt, &I.vdot_bt, &I.v_servo, &I.tau}) x->resize(n_bodies);
   I.body->setHasSelfCollision(false);
@@ -263,7 +266,7 @@ RobotWorld::RobotWorld(const kin::RobotModel& model, const WorldParams& params)
     if (I.dof_link[k] < 0) continue;  // locked
     const kin::Joint& j = model.joints[model.movable[k]];
     auto motor = std::make_unique<btMultiBodyJointMotor>(I.body.get(), I.dof_link[k], 0.0,
-                                                         I.max_impulse[I.dof_link[k]]);
+                                                         maxImpulse(j, params.time_step));
     I.world->addMultiBodyConstraint(motor.get());
     I.motors[k] = std::move(motor);
     auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), I.dof_link[k],
@@ -319,14 +322,16 @@ void RobotWorld::setPositionTargets(const Eigen::VectorXd& q_target) {
 void RobotWorld::step() {
   Impl& I = *impl_;
   for (int k = 0; k < model_.numPositions(); ++k) {
-    if (I.dof_link[k] < 0) continue;
-    const double q = I.body->getJointPos(I.dof_link[k]);
+    const int l = I.dof_link[k];
+    if (l < 0) continue;
+    const double q = I.body->getJointPos(l);
     const double v = std::clamp((I.target[k] - q) / params_.servo_time_constant,
                                 -params_.velocity_cap, params_.velocity_cap);
     I.motors[k]->setVelocityTarget(v, 1.0);
-    I.v_servo[I.dof_link[k]] = v;
+    I.q_bt[l] = q;
+    I.v_servo[l] = v;
   }
-  if (params_.servo_shortcut && servoShortcutStep()) {
+  if (params_.servo_shortcut && I.shortcutStep(model_, params_.time_step)) {
     ++counts_.shortcut;
   } else {
     I.world->stepSimulation(params_.time_step, 0, params_.time_step);
@@ -335,45 +340,48 @@ void RobotWorld::step() {
   time_ += params_.time_step;
 }
 
-bool RobotWorld::servoShortcutStep() {
-  Impl& I = *impl_;
-  const double dt = params_.time_step;
-  const int n = static_cast<int>(I.chain.bodies.size());
-  for (int l = 0; l < n; ++l) {
-    I.q_bt[l] = I.body->getJointPos(l);
-    I.v_bt[l] = I.body->getJointVel(l);
-    I.vdot_bt[l] = (I.v_servo[l] - I.v_bt[l]) / dt;
+bool RobotWorld::Impl::shortcutStep(const kin::RobotModel& model, double dt) {
+  // The shortcut moves only the multibody: a dynamic rigid body would stand still.
+  if (world->getNonStaticRigidBodies().size() > 0) return false;
+  for (int k = 0; k < model.numPositions(); ++k) {
+    const int l = dof_link[k];
+    if (l < 0) continue;
+    const kin::Joint& j = model.joints[model.movable[k]];
+    v_bt[l] = body->getJointVel(l);
+    vdot_bt[l] = (v_servo[l] - v_bt[l]) / dt;
     // A joint-limit row binds only if the step would carry the joint past its limit.
-    const double q_next = I.q_bt[l] + dt * I.v_servo[l];
-    if (!(q_next >= I.lower[l] && q_next <= I.upper[l])) return false;
+    const double q_next = q_bt[l] + dt * v_servo[l];
+    if (!(q_next >= j.lower && q_next <= j.upper)) return false;
   }
   // The impulse each servo needs to reach its velocity in this step, with gravity and the
   // velocity-product terms: if all are inside the motors' bounds, the constraint solve's
   // solution has every servo row unsaturated, i.e. v = v_servo.
-  inverseDynamics(I.chain, I.q_bt, I.v_bt, I.vdot_bt, I.chain_scratch, I.tau);
-  for (int l = 0; l < n; ++l)
-    if (!(std::abs(I.tau[l]) * dt < I.max_impulse[l])) return false;  // NaN falls back too
+  inverseDynamics(chain, q_bt, v_bt, vdot_bt, chain_scratch, tau);
+  for (int k = 0; k < model.numPositions(); ++k) {
+    const int l = dof_link[k];
+    if (l < 0) continue;
+    if (!(std::abs(tau[l]) * dt < maxImpulse(model.joints[model.movable[k]], dt)))
+      return false;  // NaN falls back too
+  }
   // As in Bullet's step: collision detection on the state at the start of the step.
-  I.world->performDiscreteCollisionDetection();
+  world->performDiscreteCollisionDetection();
   if (contactConstrainsRobot()) return false;
-  for (int l = 0; l < n; ++l) I.body->setJointVel(l, I.v_servo[l]);
-  I.body->stepPositionsMultiDof(dt);
-  I.body->updateCollisionObjectWorldTransforms(I.scratch_q, I.scratch_m);
+  for (int l = 0; l < static_cast<int>(chain.bodies.size()); ++l) body->setJointVel(l, v_servo[l]);
+  body->stepPositionsMultiDof(dt);
+  body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
   return true;
 }
 
-// Whether a contact point joins a robot link to a body with contact response (the human's
-// capsules have none): Bullet would then add contact rows to the solve.
-bool RobotWorld::contactConstrainsRobot() const {
-  const Impl& I = *impl_;
-  const btDispatcher* dispatcher = I.world->getDispatcher();
+// Bullet would add contact rows to the solve for such a point (the human's capsules have no
+// contact response).
+bool RobotWorld::Impl::contactConstrainsRobot() const {
+  btDispatcher* dispatcher = world->getDispatcher();
   auto isRobot = [&](const btCollisionObject* o) {
     const btMultiBodyLinkCollider* c = btMultiBodyLinkCollider::upcast(o);
-    return c && c->m_multiBody == I.body.get();
+    return c && c->m_multiBody == body.get();
   };
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold =
-        const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
     if (manifold->getNumContacts() == 0) continue;
     const btCollisionObject* a = manifold->getBody0();
     const btCollisionObject* b = manifold->getBody1();

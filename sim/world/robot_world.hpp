@@ -100,9 +100,6 @@ class RobotWorld {
   std::unique_ptr<Impl> impl_;
   double time_ = 0.0;
   StepCounts counts_;
-
-  bool servoShortcutStep();
-  bool contactConstrainsRobot() const;
 };
 
 }  // namespace ppsbed::sim::world

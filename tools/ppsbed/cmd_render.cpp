@@ -88,6 +88,13 @@ void writeKeypoints(const render::StereoRender& frame, const Eigen::Isometry3d& 
   std::filesystem::rename(tmp, path);
 }
 
+// The configuration index of the revolute joint `name`, −1 if the model has none.
+int positionIndex(const kin::RobotModel& robot, const std::string& name) {
+  for (const kin::Joint& j : robot.joints)
+    if (j.name == name && j.movable_index >= 0) return j.movable_index;
+  return -1;
+}
+
 // Sets q to the joints a run measured at the last control period at or before `at`: the
 // q_<joint> columns of DIR/timeseries.csv.
 void jointsOfRun(const std::string& dir, double at, const kin::RobotModel& robot,
@@ -109,10 +116,7 @@ void jointsOfRun(const std::string& dir, double at, const kin::RobotModel& robot
   std::vector<std::pair<std::size_t, int>> columns;  // CSV column → robot position index
   for (std::size_t c = 1; c < header.size(); ++c) {
     if (header[c].rfind("q_", 0) != 0) continue;
-    const std::string joint = header[c].substr(2);
-    int index = -1;
-    for (const kin::Joint& j : robot.joints)
-      if (j.name == joint) index = j.movable_index;
+    const int index = positionIndex(robot, header[c].substr(2));
     if (index < 0)
       throw ppsbed::cli::UsageError("render: " + path + ": column '" + header[c] +
                                     "' names no revolute joint of " + robot.source);
@@ -131,7 +135,8 @@ void jointsOfRun(const std::string& dir, double at, const kin::RobotModel& robot
     }
     if (std::isnan(first_t)) first_t = t;
     last_t = t;
-    if (t <= at + 1e-9) chosen = std::move(cells);
+    if (t > at + 1e-9) break;  // rows are in time order
+    chosen = std::move(cells);
   }
   if (chosen.empty() || at > last_t + 0.05)
     throw ppsbed::cli::UsageError("render: --at " + std::to_string(at) + " is outside the run '" +
@@ -255,18 +260,15 @@ void run(const Options& o) {
       throw ppsbed::cli::UsageError("render: --joint '" + j + "': '" + j.substr(eq + 1) +
                                     "' is not a number of degrees");
     }
-    const kin::Joint* joint = nullptr;
-    for (const kin::Joint& candidate : robot.joints) {
-      if (candidate.name == name && candidate.movable_index >= 0) joint = &candidate;
-    }
-    if (joint == nullptr) {
+    const int index = positionIndex(robot, name);
+    if (index < 0) {
       std::string names;
       for (const std::string& n : robot.positionNames()) names += " " + n;
       throw ppsbed::cli::UsageError("render: --joint '" + name +
                                     "': no revolute joint of that name in " + o.urdf +
                                     " (joints:" + names + ")");
     }
-    q[joint->movable_index] = deg * kDeg;
+    q[index] = deg * kDeg;
   }
   render::HeadAngles head;
   head.neck_pitch = o.neck_pitch_deg * kDeg;

@@ -60,7 +60,7 @@ void measureSkeleton(const Rectifier& rectifier, const cv::Mat& disparity,
   const double max_z = params.max_depth_m;
   for (int k = 0; k < kNumKeypoints; ++k) {
     const Keypoint2D& kp = keypoints.points[k];
-    if (!kp.valid || !(kp.confidence >= params.min_confidence) || !kp.uv_px.allFinite()) continue;
+    if (!usableKeypoint(kp, params)) continue;
     ++info.inputs;
     const Eigen::Vector2d uv = rectifier.rectifyLeftPixel(kp.uv_px);
     if (!uv.allFinite()) continue;

@@ -40,6 +40,11 @@ struct Skeleton3DParams {
   Skeleton3DParams() { obstacle_part.fill(true); }
 };
 
+// Whether measureSkeleton uses a 2D keypoint: valid, confident enough and finite.
+inline bool usableKeypoint(const Keypoint2D& k, const Skeleton3DParams& p) {
+  return k.valid && k.confidence >= p.min_confidence && k.uv_px.allFinite();
+}
+
 // Throws StereoInputError naming the field if a parameter is out of range.
 void checkSkeleton3DParams(const Skeleton3DParams& p);
 

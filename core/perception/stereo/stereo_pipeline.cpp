@@ -54,7 +54,7 @@ void StereoPipeline::prepare(const StereoFrame& frame, bool compute_disparity) {
   toGray(frame.left, gray_l_, "left");
   toGray(frame.right, gray_r_, "right");
   rectifier_.remap(gray_l_, gray_r_, left_rect_, right_rect_);
-  matcher_->setRegion(params_.roi_margin_px > 0 ? region_ : cv::Rect());
+  matcher_->setRegion(region_);
   matcher_->compute(left_rect_, right_rect_, disparity_);
   prepared_.disparity = true;
 }
@@ -94,10 +94,11 @@ FrameReport StereoPipeline::process(const StereoFrame& frame, const Keypoints2D&
 }
 
 void StereoPipeline::updateRegion(const Keypoints2D& keypoints) {
+  region_ = cv::Rect();  // the whole image
+  if (params_.roi_margin_px <= 0) return;
   double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
   for (const Keypoint2D& k : keypoints.points) {
-    if (!(k.valid && k.confidence >= params_.skeleton.min_confidence && k.uv_px.allFinite()))
-      continue;
+    if (!usableKeypoint(k, params_.skeleton)) continue;
     const Eigen::Vector2d r = rectifier_.rectifyLeftPixel(k.uv_px);
     if (!r.allFinite()) continue;
     u0 = std::min(u0, r.x());
@@ -107,10 +108,7 @@ void StereoPipeline::updateRegion(const Keypoints2D& keypoints) {
   }
   const double grow = params_.roi_margin_px + params_.skeleton.window / 2 + 1;
   const cv::Rect image(0, 0, left_rect_.cols, left_rect_.rows);
-  if (u1 < u0 || image.empty()) {
-    region_ = cv::Rect();
-    return;
-  }
+  if (u1 < u0) return;
   const auto lo = [](double x) { return static_cast<int>(std::floor(std::max(x, -1e6))); };
   const auto hi = [](double x) { return static_cast<int>(std::ceil(std::min(x, 1e6))); };
   region_ = cv::Rect(cv::Point(lo(u0 - grow), lo(v0 - grow)),
@@ -120,8 +118,7 @@ void StereoPipeline::updateRegion(const Keypoints2D& keypoints) {
 
 int StereoPipeline::usableKeypoints(const Keypoints2D& keypoints) const {
   int usable = 0;
-  for (const Keypoint2D& kp : keypoints.points)
-    usable += kp.valid && kp.confidence >= params_.skeleton.min_confidence && kp.uv_px.allFinite();
+  for (const Keypoint2D& kp : keypoints.points) usable += usableKeypoint(kp, params_.skeleton);
   return usable;
 }
 

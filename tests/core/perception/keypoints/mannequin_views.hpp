@@ -3,7 +3,6 @@
 // left eye at q = 0 (the robot itself is not drawn), for the BlazePose accuracy test and the
 // keypoint-site calibration (keypoints_site_calibration). Needs EGL (llvmpipe is enough).
 #include <Eigen/Geometry>
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -57,7 +56,7 @@ class MannequinViewRenderer {
     scene.human = &mesh;
     scene.X_RCl = X_WR_.inverse() * X_WCl_;
     scene.X_RCr = scene.X_RCl * Eigen::Translation3d(0.068, 0, 0);
-    render_ = renderer_.render(scene);
+    renderer_.render(scene, render_);
     return render_;
   }
 
