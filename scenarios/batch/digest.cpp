@@ -53,6 +53,9 @@ std::string deterministicSummary(const std::string& text) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
   j.erase("real_time_factor");
   j.erase("timing");
+  // The build's versions and git revision: outputs of the same bytes from another commit
+  // must keep their digest, or a baseline could only ever match the commit that wrote it.
+  j.erase("versions");
   return j.dump(2) + "\n";
 }
 

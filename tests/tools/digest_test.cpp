@@ -50,4 +50,12 @@ TEST(Digest, SummaryWithoutWallClockFields) {
   EXPECT_NE(bt::deterministicSummary(a), bt::deterministicSummary(c));
   EXPECT_EQ(bt::deterministicSummary(a).find("timing"), std::string::npos);
   EXPECT_NE(bt::deterministicSummary(a).find("events"), std::string::npos);
+  // the same outputs built from another commit
+  const std::string d =
+      R"({"scenario": "x", "min_clearance_m": {"a/b": 0.1}, "versions": {"git_revision": "abc"},
+                            "events": 2})";
+  const std::string e =
+      R"({"scenario": "x", "min_clearance_m": {"a/b": 0.1}, "versions": {"git_revision": "def"},
+                            "events": 2})";
+  EXPECT_EQ(bt::deterministicSummary(d), bt::deterministicSummary(e));
 }
