@@ -164,6 +164,9 @@ void runScenario(const Options& o) {
 #ifdef PPSBED_HAVE_SCENARIOS
   namespace sc = ppsbed::scenarios;
   namespace hu = ppsbed::sim::human;
+  if (!o.run_dir.empty() && !std::filesystem::exists(o.run_dir + "/timeseries.csv"))
+    throw ppsbed::cli::UsageError("render: --run '" + o.run_dir +
+                                  "' is not a run folder (no timeseries.csv)");
   const sc::Scenario s =
       sc::loadScenario(o.scenario.empty() ? o.run_dir + "/config.yaml" : o.scenario, o.sets);
   if (!(o.at >= 0.0 && o.at <= s.duration_s)) {
