@@ -4,15 +4,19 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <vector>
 
 #include "core/input/files.hpp"
 #include "core/input/input_error.hpp"
 #include "core/input/text.hpp"
+#include "sim/import/isolated_read.hpp"
 
 namespace ppsbed::sim::import {
 namespace {
@@ -146,6 +150,26 @@ void checkAfter(const aiScene* scene, const std::string& where) {
     in::fail(where, fmt::format("a node tree at most {} levels deep", in::kMaxNesting),
              "a deeper one");
 }
+// A file that the probe read is not probed again while it is unchanged (size and time of its
+// last change): a robot's meshes are read once for collision and once for rendering.
+ProbeResult probeOnce(const std::string& path, unsigned flags) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+  const std::string key = fmt::format("{}|{}|{}|{}", path, flags, size, time);
+  static std::mutex mutex;
+  static std::set<std::string> read;
+  {
+    const std::lock_guard lock(mutex);
+    if (!ec && read.count(key)) return {ProbeResult::Kind::kRead, ""};
+  }
+  ProbeResult r = probeRead(path, flags);
+  if (!ec && r.kind == ProbeResult::Kind::kRead) {
+    const std::lock_guard lock(mutex);
+    read.insert(key);
+  }
+  return r;
+}
 }  // namespace
 
 ImportRules robotMeshRules() {
@@ -162,7 +186,20 @@ const aiScene* importChecked(Assimp::Importer& importer, const std::string& path
                              const ImportRules& rules) {
   const std::string where = fmt::format("{} '{}'", rules.what, in::shortPath(path));
   checkBefore(path, rules, where);
-  const aiScene* scene = importer.ReadFile(path, flags | aiProcess_ValidateDataStructure);
+  flags |= aiProcess_ValidateDataStructure;
+  const ProbeResult probe = probeOnce(path, flags);
+  using Kind = ProbeResult::Kind;
+  if (probe.kind == Kind::kRefused)
+    in::fail(where, "a file assimp can read", in::quote(probe.detail));
+  if (probe.kind == Kind::kCrashed)
+    in::fail(where, "a file assimp can read",
+             fmt::format("assimp's reader failed on it in a separate process ({})", probe.detail));
+  if (probe.kind == Kind::kTimedOut)
+    in::fail(where,
+             fmt::format("a file assimp reads within {} s",
+                         std::chrono::duration_cast<std::chrono::seconds>(ProbeLimits{}.time).count()),
+             "a longer read (the reader was stopped)");
+  const aiScene* scene = importer.ReadFile(path, flags);
   if (!scene || !scene->mRootNode)
     in::fail(where, "a file assimp can read", in::quote(importer.GetErrorString()));
   checkAfter(scene, where);
