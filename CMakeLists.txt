@@ -45,6 +45,9 @@ add_subdirectory(scenarios)
 if(NOT PPSBED_UNIT_ONLY)
   add_subdirectory(tools)
   add_subdirectory(tests)
+elseif(PPSBED_FUZZ)
+  # The sweep and baseline harnesses read with tools/batch's loaders.
+  add_subdirectory(tools/batch)
 endif()
 # The fuzz harnesses' corpus replays (every build) and the harnesses (PPSBED_FUZZ).
 add_subdirectory(tests/fuzz)
