@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,8 +41,11 @@ void limitMemory(std::uintmax_t extra) {
 #endif
 }
 
-[[noreturn]] void childRead(int out, const std::string& path, unsigned flags,
+[[noreturn]] void childRead(int out, pid_t parent, const std::string& path, unsigned flags,
                             std::uintmax_t memory) {
+  // The child ends with its parent (a run stopped by SIGKILL, a fuzzer's timeout).
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(5);  // it ended before prctl took effect
   // Nothing of the child reaches the terminal: a sanitizer report or assimp's own output
   // there would be a second message beside the parent's one line.
   const int null = open("/dev/null", O_WRONLY);
@@ -76,6 +80,7 @@ std::string describe(int status) {
 }  // namespace
 
 ProbeResult probeRead(const std::string& path, unsigned flags, const ProbeLimits& limits) {
+  const pid_t parent = getpid();
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) return {};
   const pid_t pid = fork();
@@ -85,7 +90,7 @@ ProbeResult probeRead(const std::string& path, unsigned flags, const ProbeLimits
   }
   if (pid == 0) {
     close(fds[0]);
-    childRead(fds[1], path, flags, limits.memory_bytes);
+    childRead(fds[1], parent, path, flags, limits.memory_bytes);
   }
   close(fds[1]);
   ProbeResult r;
