@@ -195,10 +195,11 @@ const aiScene* importChecked(Assimp::Importer& importer, const std::string& path
     in::fail(where, "a file assimp can read",
              fmt::format("assimp's reader failed on it in a separate process ({})", probe.detail));
   if (probe.kind == Kind::kTimedOut)
-    in::fail(where,
-             fmt::format("a file assimp reads within {} s",
-                         std::chrono::duration_cast<std::chrono::seconds>(ProbeLimits{}.time).count()),
-             "a longer read (the reader was stopped)");
+    in::fail(
+        where,
+        fmt::format("a file assimp reads within {} s",
+                    std::chrono::duration_cast<std::chrono::seconds>(ProbeLimits{}.time).count()),
+        "a longer read (the reader was stopped)");
   const aiScene* scene = importer.ReadFile(path, flags);
   if (!scene || !scene->mRootNode)
     in::fail(where, "a file assimp can read", in::quote(importer.GetErrorString()));

@@ -2,7 +2,7 @@
 # files, the SQLite catalogues, child processes, digests of run outputs, baselines. Its tests are in tests/tools/batch.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 ppsbed_add_module(batch
-  SOURCES process.cpp sweep.cpp catalog.cpp digest.cpp progress.cpp baseline.cpp distribution.cpp
+  SOURCES process.cpp sweep.cpp run_table.cpp catalog.cpp digest.cpp progress.cpp baseline.cpp distribution.cpp
     campaign.cpp mocap.cpp outcome.cpp campaign_catalog.cpp campaign_runner.cpp
   DEPS ppsbed::scenarios ppsbed::config SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json fmt::fmt
   BENCHMARKS campaign_bench.cpp)

@@ -19,13 +19,6 @@ const char* kBookkeeping = R"sql(
   wall_time_s REAL,
   out_dir TEXT NOT NULL)sql";
 
-RunStatus parse(const std::string& s) {
-  if (s == "queued") return RunStatus::kQueued;
-  if (s == "running") return RunStatus::kRunning;
-  if (s == "done") return RunStatus::kDone;
-  return RunStatus::kFailed;
-}
-
 void bind(Stmt& s, const std::optional<Value>& v) {
   if (!v) {
     s.null();
@@ -54,15 +47,8 @@ std::string quoteIdentifier(const std::string& name) {
 
 CampaignCatalog::CampaignCatalog(const std::string& path,
                                  const std::vector<CampaignColumn>& parameters)
-    : path_(path), parameters_(parameters) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error(path + ": cannot open the SQLite catalogue: " + why);
-  }
-  sqlite3_busy_timeout(db_, 5000);
+    : RunTable(path, "campaign_runs", true, "cannot open the SQLite catalogue"),
+      parameters_(parameters) {
   // WAL with synchronous=NORMAL: every committed change survives the process being killed
   // (SIGKILL), and a commit costs no fsync (a power cut may lose the last few, which the
   // resume redoes); a FULL fsync per run cost ~50 ms of the campaign's loop under load.
@@ -70,28 +56,12 @@ CampaignCatalog::CampaignCatalog(const std::string& path,
   createTables(parameters_);
 }
 
-CampaignCatalog::CampaignCatalog(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error(path + ": not a campaign catalogue (cannot open it)");
-  }
-  sqlite3_busy_timeout(db_, 5000);
+CampaignCatalog::CampaignCatalog(const std::string& path)
+    : RunTable(path, "campaign_runs", false, "not a campaign catalogue (cannot open it)") {
   if (!meta("parameter_columns"))
     throw std::runtime_error(path + ": not a campaign catalogue (no parameter_columns in meta)");
   for (const auto& c : nlohmann::json::parse(*meta("parameter_columns")))
     parameters_.push_back({c[0].get<std::string>(), static_cast<Value::Type>(c[1].get<int>())});
-}
-
-CampaignCatalog::~CampaignCatalog() { sqlite3_close(db_); }
-
-void CampaignCatalog::exec(const std::string& sql) {
-  char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string why = err ? err : "?";
-    sqlite3_free(err);
-    throw std::runtime_error(path_ + ": SQLite: " + why);
-  }
 }
 
 void CampaignCatalog::createTables(const std::vector<CampaignColumn>& parameters) {
@@ -130,24 +100,6 @@ void CampaignCatalog::reset() {
   createTables(parameters_);
 }
 
-std::optional<std::string> CampaignCatalog::meta(const std::string& key) {
-  try {
-    Stmt s(db_, "SELECT value FROM meta WHERE key = ?", path_);
-    s.text(key);
-    if (!s.step()) return std::nullopt;
-    return s.columnText(0);
-  } catch (const std::runtime_error&) {
-    return std::nullopt;  // no meta table: not a campaign catalogue
-  }
-}
-
-void CampaignCatalog::setMeta(const std::string& key, const std::string& value) {
-  Stmt(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", path_)
-      .text(key)
-      .text(value)
-      .step();
-}
-
 void CampaignCatalog::addSample(const CampaignSample& s, const std::string& out_dir) {
   std::string names = "id, idx, seed, overrides, status, out_dir",
               marks = "?, ?, ?, ?, 'queued', ?";
@@ -163,45 +115,6 @@ void CampaignCatalog::addSample(const CampaignSample& s, const std::string& out_
       .text(out_dir);
   for (const auto& [n, v] : s.values) bind(st, v);
   st.step();
-}
-
-std::optional<RunStatus> CampaignCatalog::status(const std::string& id) {
-  Stmt s(db_, "SELECT status FROM campaign_runs WHERE id = ?", path_);
-  s.text(id);
-  if (!s.step()) return std::nullopt;
-  return parse(s.columnText(0));
-}
-
-int CampaignCatalog::requeueRunning() {
-  Stmt(db_, "UPDATE campaign_runs SET status = 'queued', started = NULL WHERE status = 'running'",
-       path_)
-      .step();
-  return sqlite3_changes(db_);
-}
-
-int CampaignCatalog::requeueFailed() {
-  Stmt(db_,
-       "UPDATE campaign_runs SET status = 'queued', error = NULL, exit_code = NULL WHERE status = "
-       "'failed'",
-       path_)
-      .step();
-  return sqlite3_changes(db_);
-}
-
-void CampaignCatalog::markRunning(const std::string& id, const std::string& started) {
-  Stmt(db_,
-       "UPDATE campaign_runs SET status = 'running', started = ?, finished = NULL, error = NULL "
-       "WHERE id = ?",
-       path_)
-      .text(started)
-      .text(id)
-      .step();
-}
-
-void CampaignCatalog::markQueued(const std::string& id) {
-  Stmt(db_, "UPDATE campaign_runs SET status = 'queued', started = NULL WHERE id = ?", path_)
-      .text(id)
-      .step();
 }
 
 void CampaignCatalog::markDone(const std::string& id, const std::string& finished,
@@ -239,35 +152,6 @@ void CampaignCatalog::markDone(const std::string& id, const std::string& finishe
   }
 }
 
-void CampaignCatalog::markFailed(const std::string& id, const std::string& finished,
-                                 double wall_time_s, int exit_code, const std::string& error) {
-  Stmt(db_,
-       "UPDATE campaign_runs SET status = 'failed', finished = ?, wall_time_s = ?, exit_code = ?, "
-       "error = ? WHERE id = ?",
-       path_)
-      .text(finished)
-      .real(wall_time_s)
-      .integer(exit_code)
-      .text(error)
-      .text(id)
-      .step();
-}
-
-std::map<RunStatus, int> CampaignCatalog::counts() {
-  std::map<RunStatus, int> c;
-  Stmt s(db_, "SELECT status, COUNT(*) FROM campaign_runs GROUP BY status", path_);
-  while (s.step()) c[parse(s.columnText(0))] = static_cast<int>(s.columnInt(1));
-  return c;
-}
-
-std::vector<std::string> CampaignCatalog::idsWithStatus(RunStatus st) {
-  std::vector<std::string> ids;
-  Stmt s(db_, "SELECT id FROM campaign_runs WHERE status = ? ORDER BY idx", path_);
-  s.text(runStatusName(st));
-  while (s.step()) ids.push_back(s.columnText(0));
-  return ids;
-}
-
 std::vector<PendingRun> CampaignCatalog::pending() {
   std::vector<PendingRun> out;
   Stmt s(db_,
@@ -278,13 +162,6 @@ std::vector<PendingRun> CampaignCatalog::pending() {
     out.push_back({s.columnText(0), static_cast<int>(s.columnInt(1)),
                    nlohmann::json::parse(s.columnText(2)).get<std::vector<std::string>>(),
                    s.columnText(3)});
-  return out;
-}
-
-std::string CampaignCatalog::integrityCheck() {
-  Stmt s(db_, "PRAGMA integrity_check", path_);
-  std::string out;
-  while (s.step()) out += (out.empty() ? "" : "; ") + s.columnText(0);
   return out;
 }
 

@@ -28,6 +28,7 @@
 #include "tools/batch/campaign.hpp"
 #include "tools/batch/catalog.hpp"
 #include "tools/batch/outcome.hpp"
+#include "tools/batch/run_table.hpp"
 
 namespace ppsbed::tools::batch {
 
@@ -39,41 +40,23 @@ struct PendingRun {
   std::string out_dir;
 };
 
-class CampaignCatalog {
+class CampaignCatalog : public RunTable {
  public:
   // Opens (creates) the database and its tables for these parameter columns.
   CampaignCatalog(const std::string& path, const std::vector<CampaignColumn>& parameters);
   // Opens an existing catalogue (collect, report): the columns are read from it.
   explicit CampaignCatalog(const std::string& path);
-  ~CampaignCatalog();
-  CampaignCatalog(const CampaignCatalog&) = delete;
-  CampaignCatalog& operator=(const CampaignCatalog&) = delete;
 
-  std::optional<std::string> meta(const std::string& key);
-  void setMeta(const std::string& key, const std::string& value);
   // Drops every table (a new campaign in the same folder).
   void reset();
 
   void addSample(const CampaignSample& s, const std::string& out_dir);  // unless present
-  std::optional<RunStatus> status(const std::string& id);
-  int requeueRunning();
-  int requeueFailed();
-  void markRunning(const std::string& id, const std::string& started);
-  void markQueued(const std::string& id);
   void markDone(const std::string& id, const std::string& finished, double wall_time_s,
                 const Outcome& outcome);
-  void markFailed(const std::string& id, const std::string& finished, double wall_time_s,
-                  int exit_code, const std::string& error);
-  std::map<RunStatus, int> counts();
-  std::vector<std::string> idsWithStatus(RunStatus s);
   std::vector<PendingRun> pending();
-  std::string integrityCheck();
 
  private:
-  void exec(const std::string& sql);
   void createTables(const std::vector<CampaignColumn>& parameters);
-  sqlite3* db_ = nullptr;
-  std::string path_;
   std::vector<CampaignColumn> parameters_;
 };
 

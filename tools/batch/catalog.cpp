@@ -37,27 +37,7 @@ CREATE TABLE IF NOT EXISTS runs(
   real_time_factor REAL);
 )sql";
 
-RunStatus parseStatus(const std::string& s) {
-  if (s == "queued") return RunStatus::kQueued;
-  if (s == "running") return RunStatus::kRunning;
-  if (s == "done") return RunStatus::kDone;
-  return RunStatus::kFailed;
-}
 }  // namespace
-
-const char* runStatusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::kQueued:
-      return "queued";
-    case RunStatus::kRunning:
-      return "running";
-    case RunStatus::kDone:
-      return "done";
-    case RunStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
 
 SummaryFigures readSummaryFigures(const std::string& path) {
   std::ifstream in(path);
@@ -83,42 +63,10 @@ SummaryFigures readSummaryFigures(const std::string& path) {
   }
 }
 
-Catalog::Catalog(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error(path + ": cannot open the SQLite catalogue: " + why);
-  }
-  sqlite3_busy_timeout(db_, 5000);
+Catalog::Catalog(const std::string& path)
+    : RunTable(path, "runs", true, "cannot open the SQLite catalogue") {
   exec("PRAGMA synchronous=FULL;");
   exec(kSchema);
-}
-
-Catalog::~Catalog() { sqlite3_close(db_); }
-
-void Catalog::exec(const std::string& sql) {
-  char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string why = err ? err : "?";
-    sqlite3_free(err);
-    throw std::runtime_error(path_ + ": SQLite: " + why);
-  }
-}
-
-std::optional<std::string> Catalog::meta(const std::string& key) {
-  Stmt s(db_, "SELECT value FROM meta WHERE key = ?", path_);
-  s.text(key);
-  if (!s.step()) return std::nullopt;
-  return s.columnText(0);
-}
-
-void Catalog::setMeta(const std::string& key, const std::string& value) {
-  Stmt(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)", path_)
-      .text(key)
-      .text(value)
-      .step();
 }
 
 void Catalog::reset() { exec("BEGIN; DELETE FROM runs; DELETE FROM meta; COMMIT;"); }
@@ -134,43 +82,6 @@ void Catalog::addRun(const SweepRun& r, const std::string& out_dir) {
   else
     s.real(std::numeric_limits<double>::quiet_NaN());  // NULL: the scenario's seed
   s.text(out_dir).step();
-}
-
-std::optional<RunStatus> Catalog::status(const std::string& id) {
-  Stmt s(db_, "SELECT status FROM runs WHERE id = ?", path_);
-  s.text(id);
-  if (!s.step()) return std::nullopt;
-  return parseStatus(s.columnText(0));
-}
-
-int Catalog::requeueRunning() {
-  Stmt(db_, "UPDATE runs SET status = 'queued', started = NULL WHERE status = 'running'", path_)
-      .step();
-  return sqlite3_changes(db_);
-}
-
-int Catalog::requeueFailed() {
-  Stmt(db_,
-       "UPDATE runs SET status = 'queued', error = NULL, exit_code = NULL WHERE status = 'failed'",
-       path_)
-      .step();
-  return sqlite3_changes(db_);
-}
-
-void Catalog::markRunning(const std::string& id, const std::string& started) {
-  Stmt(
-      db_,
-      "UPDATE runs SET status = 'running', started = ?, finished = NULL, error = NULL WHERE id = ?",
-      path_)
-      .text(started)
-      .text(id)
-      .step();
-}
-
-void Catalog::markQueued(const std::string& id) {
-  Stmt(db_, "UPDATE runs SET status = 'queued', started = NULL WHERE id = ?", path_)
-      .text(id)
-      .step();
 }
 
 void Catalog::markDone(const std::string& id, const std::string& finished, double wall_time_s,
@@ -192,34 +103,6 @@ void Catalog::markDone(const std::string& id, const std::string& finished, doubl
       .real(f.real_time_factor)
       .text(id)
       .step();
-}
-
-void Catalog::markFailed(const std::string& id, const std::string& finished, double wall_time_s,
-                         int exit_code, const std::string& error) {
-  Stmt(db_,
-       "UPDATE runs SET status = 'failed', finished = ?, wall_time_s = ?, exit_code = ?, error = ? "
-       "WHERE id = ?",
-       path_)
-      .text(finished)
-      .real(wall_time_s)
-      .integer(exit_code)
-      .text(error)
-      .text(id)
-      .step();
-}
-
-std::map<RunStatus, int> Catalog::counts() {
-  std::map<RunStatus, int> c;
-  Stmt s(db_, "SELECT status, COUNT(*) FROM runs GROUP BY status", path_);
-  while (s.step()) c[parseStatus(s.columnText(0))] = static_cast<int>(s.columnInt(1));
-  return c;
-}
-
-std::string Catalog::integrityCheck() {
-  Stmt s(db_, "PRAGMA integrity_check", path_);
-  std::string out;
-  while (s.step()) out += (out.empty() ? "" : "; ") + s.columnText(0);
-  return out;
 }
 
 std::string utcNow() {

@@ -18,12 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "tools/batch/run_table.hpp"
 #include "tools/batch/sweep.hpp"
 
 namespace ppsbed::tools::batch {
-
-enum class RunStatus { kQueued, kRunning, kDone, kFailed };
-const char* runStatusName(RunStatus s);
 
 // The figures of summary.json the catalogue keeps.
 struct SummaryFigures {
@@ -38,42 +36,17 @@ struct SummaryFigures {
 // Reads them from a summary.json file (std::runtime_error naming the file and key).
 SummaryFigures readSummaryFigures(const std::string& summary_path);
 
-class Catalog {
+class Catalog : public RunTable {
  public:
   // Opens (creates) the database; std::runtime_error naming the file on failure.
   explicit Catalog(const std::string& path);
-  ~Catalog();
-  Catalog(const Catalog&) = delete;
-  Catalog& operator=(const Catalog&) = delete;
-
-  std::optional<std::string> meta(const std::string& key);
-  void setMeta(const std::string& key, const std::string& value);
 
   // Empties the runs and meta tables (a new batch in the same folder).
   void reset();
   // Adds the run as queued unless a row with its id exists.
   void addRun(const SweepRun& run, const std::string& out_dir);
-  std::optional<RunStatus> status(const std::string& id);
-  // Runs left "running" by a killed batch go back to "queued"; returns how many.
-  int requeueRunning();
-  // Optionally failed runs too (--retry-failed).
-  int requeueFailed();
-
-  void markRunning(const std::string& id, const std::string& started);
-  void markQueued(const std::string& id);
   void markDone(const std::string& id, const std::string& finished, double wall_time_s,
                 const SummaryFigures& f);
-  void markFailed(const std::string& id, const std::string& finished, double wall_time_s,
-                  int exit_code, const std::string& error);
-
-  std::map<RunStatus, int> counts();
-  // "ok" when the database passes PRAGMA integrity_check.
-  std::string integrityCheck();
-
- private:
-  void exec(const std::string& sql);
-  sqlite3* db_ = nullptr;
-  std::string path_;
 };
 
 // The current time as "YYYY-MM-DDTHH:MM:SSZ" (UTC), for the catalogue's times.

@@ -24,8 +24,8 @@ std::string write(const std::string& name, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
   return p.string();
 }
-const std::string kCrashingGltf = PPSBED_SOURCE_DIR
-    "/tests/fuzz/corpus/rigged/assimp_gltf_skin_without_inverse_bind_segv.gltf";
+const std::string kCrashingGltf =
+    PPSBED_SOURCE_DIR "/tests/fuzz/corpus/rigged/assimp_gltf_skin_without_inverse_bind_segv.gltf";
 }  // namespace
 
 TEST(IsolatedRead, ReadsAGoodMesh) {
