@@ -331,7 +331,7 @@ Eigen::VectorXd initialConfiguration(const core::kinematics::RobotModel& robot, 
   for (const auto& [name, value] : s.initial_joints) {
     const std::string key = "robot.initial_joints_deg." + name;
     if (!std::any_of(robot.joints.begin(), robot.joints.end(),
-                     [&](const kin::Joint& j) { return j.name == name; }))
+                     [&n = name](const kin::Joint& j) { return j.name == n; }))
       throw cfg::ConfigError(s.file + ": key '" + key + "': no such joint in " + s.urdf_path);
     const kin::Joint& j = robot.joints[robot.jointIndex(name)];
     if (j.movable_index < 0) throw cfg::ConfigError(s.file + ": key '" + key + "': joint is fixed");
