@@ -16,29 +16,41 @@ EpisodeTracker::EpisodeTracker(std::vector<core::SkinPart> parts, double thresho
       threshold_(threshold),
       leave_after_s_(leave_after_s),
       open_(parts_.size()),
-      prev_cause_(parts_.size(), -1) {}
+      prev_cause_(parts_.size(), -1),
+      reshaped_(parts_.size()) {}
+
+std::array<bool, 2 * core::control::kMaxVars> EpisodeTracker::boundFlips(
+    std::size_t p, const core::control::ControlStep& control) {
+  int slot = -1;
+  for (int c = 0; c < control.num_control_points; ++c)
+    if (control.control_point_part[c] == parts_[p]) slot = c;
+  std::array<bool, 2 * core::control::kMaxVars> flipped{};
+  for (int j = 0; j < control.num_vars; ++j) {
+    for (int side = 0; side < 2; ++side) {
+      const double nominal = side == 0 ? control.vel_nominal_lo[j] : control.vel_nominal_hi[j];
+      const double own = slot < 0    ? nominal
+                         : side == 0 ? control.point_lo[slot][j]
+                                     : control.point_hi[slot][j];
+      const double moved = std::abs(own - nominal) / std::max(std::abs(nominal), 1e-12);
+      const int b = 2 * j + side;
+      // On past 10 % of the nominal value, off again below 2 %: a bound that the ramp moves
+      // continuously and that wobbles around one level is not switched on and off.
+      const bool now = reshaped_[p][b] ? moved > kOffFraction : moved > kOnFraction;
+      flipped[b] = !first_ && now != reshaped_[p][b];
+      reshaped_[p][b] = now;
+    }
+  }
+  return flipped;
+}
 
 void EpisodeTracker::update(double t, const core::PpsReading& pps,
                             const core::control::ControlStep& control,
                             const std::function<double(core::SkinPart, core::Keypoint)>& clearance,
                             const std::function<void(const Episode&)>& on_onset) {
-  // Which bounds changed between nominal and reshaped since the last period.
-  std::array<bool, 2 * core::control::kMaxVars> flipped{};
-  for (int j = 0; j < control.num_vars; ++j) {
-    const double lo = std::abs(control.vel_adapted_lo[j] - control.vel_nominal_lo[j]) /
-                      std::max(std::abs(control.vel_nominal_lo[j]), 1e-12);
-    const double hi = std::abs(control.vel_adapted_hi[j] - control.vel_nominal_hi[j]) /
-                      std::max(std::abs(control.vel_nominal_hi[j]), 1e-12);
-    for (int side = 0; side < 2; ++side) {
-      const int b = 2 * j + side;
-      const double moved = side == 0 ? lo : hi;
-      // On past 10 % of the nominal value, off again below 2 %: a bound that the ramp moves
-      // continuously and that wobbles around one level is not switched on and off.
-      const bool now = reshaped_[b] ? moved > kOffFraction : moved > kOnFraction;
-      flipped[b] = !first_ && now != reshaped_[b];
-      reshaped_[b] = now;
-    }
-  }
+  // Which of each followed part's own bounds (its control point's) changed between nominal
+  // and reshaped since the last period.
+  std::vector<std::array<bool, 2 * core::control::kMaxVars>> flipped(parts_.size());
+  for (std::size_t p = 0; p < parts_.size(); ++p) flipped[p] = boundFlips(p, control);
   first_ = false;
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     const core::SkinPart part = parts_[p];
@@ -62,7 +74,7 @@ void EpisodeTracker::update(double t, const core::PpsReading& pps,
       // A bound's flip belongs to this episode when its keypoint drives the part (now or in
       // the period before), not when another keypoint's approach does.
       if (r.cause == k || prev_cause_[p] == k)
-        for (std::size_t b = 0; b < flipped.size(); ++b) o.switches[b] += flipped[b];
+        for (std::size_t b = 0; b < flipped[p].size(); ++b) o.switches[b] += flipped[p][b];
       e.switches = *std::max_element(o.switches.begin(), o.switches.end());
       const double c = clearance(part, e.human);
       if (c < e.min_clearance) {

@@ -10,12 +10,14 @@
 // above the threshold; it records the paper's distance and the true clearance (robot part of
 // s to the body parts of k, sim/clearance) there, the smallest true clearance and paper
 // distance over the episode, and how often the avoidance switched the velocity bounds on or
-// off during it: for every controlled joint's lower and upper bound, the number of periods in
-// which it went from its nominal value to a reshaped one (moved by more than 10 % of the
-// nominal value) or back (to within 2 % of it: a bound the ramp moves continuously and that
-// wobbles around one level is not counted as switching), counted while k drives s (is the cause of
-// its activation, now or in the period before) — a flip caused by another keypoint's approach is
-// that episode's; `switches` is the largest count over the bounds (2 = on once, off once).
+// off during it: for every controlled joint's lower and upper bound as s's own control point
+// reshapes it (ControlStep::point_lo/hi; the other part's point is the other part's
+// episodes'), the number of periods in which it went from its nominal value to a reshaped one
+// (moved by more than 10 % of the nominal value) or back (to within 2 % of it: a bound the
+// ramp moves continuously and that wobbles around one level is not counted as switching),
+// counted while k drives s (is the cause of its activation, now or in the period before) — a
+// flip caused by another keypoint's approach is that episode's; `switches` is the largest
+// count over the bounds (2 = on once, off once).
 #include <array>
 #include <functional>
 #include <limits>
@@ -53,6 +55,8 @@ class EpisodeTracker {
   std::vector<Episode> finish();
 
  private:
+  std::array<bool, 2 * core::control::kMaxVars> boundFlips(std::size_t p,
+                                                           const core::control::ControlStep& c);
   struct Open {
     bool open = false;
     std::size_t index = 0;  // into episodes_
@@ -63,7 +67,8 @@ class EpisodeTracker {
   double threshold_, leave_after_s_;
   std::vector<std::array<Open, core::kNumKeypoints>> open_;  // per followed part
   std::vector<int> prev_cause_;  // per followed part: its cause in the last period
-  std::array<bool, 2 * core::control::kMaxVars> reshaped_{};
+  // Per followed part: which of its control point's bounds are reshaped.
+  std::vector<std::array<bool, 2 * core::control::kMaxVars>> reshaped_;
   bool first_ = true;
   std::vector<Episode> episodes_;
 };

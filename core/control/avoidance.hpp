@@ -47,11 +47,24 @@ struct AvoidanceTerms {
   double s_ramp = 0.0;  // rad/s: below this |s_j| the bound is reshaped in proportion (0: off)
 };
 
+// A hold on the sign of each joint's s_j, per control point (a ramp-switch option): when s_j
+// turns over, the joint keeps its old direction's bound, fading over `down` per period, and
+// takes the new direction only once that one has faded (then rising by `up` per period), so a
+// sign change that lasts a few periods does not flip the joint's interval.
+struct SignHold {
+  std::array<signed char, kMaxVars> dir{};  // 0: not engaged yet
+  std::array<double, kMaxVars> factor{};
+  std::array<double, kMaxVars> s_kept{};
+  double up = 1.0, down = 1.0;
+  void reset() { dir.fill(0); }
+};
+
 // Computes s (n entries, 0 for unaffected joints) and reshapes [lo, hi] in place with ramp
 // factor r. `nominal_lo/hi` are the bounds without avoidance (used to clip s and to ramp).
 void reshapeVelocityBounds(const Matrix3Xn& J_RC, const Eigen::Vector3d& n_RC, double a_pps,
                            double ramp, const AvoidanceTerms& terms,
                            const std::array<bool, kMaxVars>& affected, const VecN& nominal_lo,
-                           const VecN& nominal_hi, VecN& lo, VecN& hi, VecN& s);
+                           const VecN& nominal_hi, VecN& lo, VecN& hi, VecN& s,
+                           SignHold* hold = nullptr);
 
 }  // namespace ppsbed::core::control

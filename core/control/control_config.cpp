@@ -91,6 +91,11 @@ config::NodePtr controllerSchema() {
                {"release_time",
                 Double(0.5, "ramp: the shortest time for the ramp factor to fall from 1 to 0 (s)",
                        0.001, 10.0)},
+               {"sign_hold",
+                Bool(true,
+                     "ramp: a joint whose s_j turns over keeps its old direction, fading in "
+                     "release_time, before it takes the new one (no flip of the joint's interval "
+                     "for a sign change of a few periods)")},
                {"hysteresis",
                 Double(0.05, "hysteresis: off below activation_threshold minus this", 0.0, 1.0)},
            })},
@@ -173,6 +178,7 @@ ControllerParams controllerParamsFromYaml(const YAML::Node& n, const std::string
   p.ramp_speed = n["avoidance"]["ramp_speed_deg"].as<double>() * kDeg;
   p.attack_time = n["avoidance"]["attack_time"].as<double>();
   p.release_time = n["avoidance"]["release_time"].as<double>();
+  p.sign_hold = n["avoidance"]["sign_hold"].as<bool>();
   const std::string mode = n["filter"]["mode"].as<std::string>();
   p.filter = mode == "velocity" ? FilterMode::kVelocity
              : mode == "none"   ? FilterMode::kNone

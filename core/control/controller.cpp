@@ -416,7 +416,13 @@ void ReachingController::avoidanceBounds(std::span<const PpsPartReading> pps) {
     const double a_now = now[slot_part] ? now[slot_part]->a_pps : 0.0;
     const double ramp = switchFactor(slot_part, a_now);
     if (now[slot_part] && a_now > thr) held_[slot_part] = *now[slot_part];
-    if (!(ramp > 0.0)) continue;
+    SignHold& hold = sign_hold_[slot_part];
+    if (!(ramp > 0.0)) {
+      hold.reset();
+      continue;
+    }
+    hold.up = params_.T_S / params_.attack_time;
+    hold.down = params_.T_S / params_.release_time;
     const PpsPartReading& r = a_now > thr ? *now[slot_part] : held_[slot_part];
     const int last = slot_part == 0 ? elbow_index_ : kChainJoints - 1;
     kinematics::pointJacobian(chain_, kstate_, r.p_RC, last, J_C_);
@@ -429,9 +435,16 @@ void ReachingController::avoidanceBounds(std::span<const PpsPartReading> pps) {
     const double a =
         params_.activation_cap > 0.0 ? std::min(r.a_pps, params_.activation_cap) : r.a_pps;
     const int slot = out_.num_control_points;
-    reshapeVelocityBounds(Jc, r.n_RC, a, ramp, terms, affected, out_.vel_nominal_lo,
-                          out_.vel_nominal_hi, out_.vel_adapted_lo, out_.vel_adapted_hi,
-                          out_.s[slot]);
+    // Each point's own bounds, then their intersection (max of the lower, min of the upper
+    // bounds: the same as reshaping one after the other).
+    out_.point_lo[slot] = out_.vel_nominal_lo;
+    out_.point_hi[slot] = out_.vel_nominal_hi;
+    reshapeVelocityBounds(
+        Jc, r.n_RC, a, ramp, terms, affected, out_.vel_nominal_lo, out_.vel_nominal_hi,
+        out_.point_lo[slot], out_.point_hi[slot], out_.s[slot],
+        params_.switch_mode == SwitchMode::kRamp && params_.sign_hold ? &hold : nullptr);
+    out_.vel_adapted_lo = out_.vel_adapted_lo.cwiseMax(out_.point_lo[slot]);
+    out_.vel_adapted_hi = out_.vel_adapted_hi.cwiseMin(out_.point_hi[slot]);
     out_.control_point_part[slot] = slot_part == 0 ? forearm_part_ : hand_part_;
     out_.ramp[slot] = ramp;
     ++out_.num_control_points;

@@ -42,6 +42,7 @@
 #include <span>
 #include <string_view>
 
+#include "core/control/avoidance.hpp"
 #include "core/control/errors.hpp"
 #include "core/control/min_jerk.hpp"
 #include "core/control/params.hpp"
@@ -74,7 +75,10 @@ struct ControlStep {
   VecN box_lo, box_hi;                  // ∩ one-step joint limits: the QP's box (rad/s)
   VecN s[kMaxControlPoints];            // avoidance vector per control point (rad/s)
   double ramp[kMaxControlPoints] = {};  // how far its bounds were reshaped (0..1, switch mode)
-  int num_control_points = 0;           // readings acting this step
+  // The bounds as each control point alone reshapes the nominal ones (vel_adapted_lo/hi is
+  // their intersection): which approach moved which bound (scenarios/episodes.hpp).
+  VecN point_lo[kMaxControlPoints], point_hi[kMaxControlPoints];
+  int num_control_points = 0;  // readings acting this step
   core::SkinPart control_point_part[kMaxControlPoints]{};
   bool avoidance_limited = false;   // an avoidance bound was cut by a joint limit
   bool avoidance_conflict = false;  // two control points pushed a joint in opposite directions
@@ -210,6 +214,7 @@ class ReachingController {
   std::array<bool, 2> on_{};              // hysteresis: forearm / hand control point switched on
   std::array<double, 2> ramp_{};          // ramp: forearm / hand ramp factor, rate-limited
   std::array<PpsPartReading, 2> held_{};  // their last readings above the threshold
+  std::array<SignHold, 2> sign_hold_{};   // ramp: the joints' directions per control point
   int failures_ = 0;
   bool started_ = false;
 };

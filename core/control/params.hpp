@@ -96,6 +96,9 @@ struct ControllerParams {
   // steps (a receptive field's edge).
   double attack_time = 0.1;
   double release_time = 0.5;
+  // kRamp: when a joint's s_j changes sign, its bound keeps the old direction, fading out in
+  // release_time, and takes the new one only then (avoidance.hpp SignHold).
+  bool sign_hold = true;
   double hysteresis = 0.05;  // kHysteresis: off below threshold − this
 
   // Minimum-jerk filter and its trajectory time (1.0 s in the released code).

@@ -140,6 +140,15 @@ INSTANTIATE_TEST_SUITE_P(PaperScenarios, Acceptance,
                                          Approaches{"circle", {"l_hand/l_hand"}}),
                          [](const auto& info) { return info.param.scenario; });
 
+// No chatter: in every approach episode (hand's and head's, at the forearm and at the hand)
+// each of that part's bounds goes on and off at most once. (Not asserted for `circle`, where
+// the periodic task drives the hand back into the human's every turn: README.)
+void expectAtMostTwoSwitchesPerEpisode(const json& summary) {
+  for (const auto& e : summary["episodes"])
+    EXPECT_LE(e["switches"].get<int>(), 2)
+        << e["human_part"] << " at " << e["robot_part"] << " from " << e["t_enter_s"] << " s";
+}
+
 // Static reach: the hand's field fires at the paper's distance and moment (threshold 0.2 at
 // valence 0: d = 0.30 m; ≈ 2.7 s in the paper's Fig. 6), and the avoidance switches each bound
 // on and off at most once in that approach.
@@ -154,6 +163,7 @@ TEST(AcceptanceStaticReach, TheHandIsAvoidedFromThePapersDistance) {
   }
   EXPECT_GE(s["min_clearance_m"]["l_hand/l_hand"].get<double>(), kMargin);
   EXPECT_GE(s["min_clearance_m"]["l_forearm/l_hand"].get<double>(), kMargin);
+  expectAtMostTwoSwitchesPerEpisode(s);
 }
 
 // Hand vs head: the hand (valence −0.5: d = 0.23 m) is let closer and barely moves the arm; the
@@ -172,16 +182,23 @@ TEST(AcceptanceHandVsHead, TheHeadIsAvoidedFromFartherAndKeptFartherThanTheHand)
   ASSERT_GT(head_enters, hand[0]["onset_time_s"].get<double>() + 5.0);
   const auto err = column(runDir("hand_vs_head", "valence"), "ee_error_ref");
   EXPECT_LT(maxBetween(err, 1.0, head_enters), 0.02);
-  // Every onset of the head is from at least 0.32 m, and it is kept off farther.
+  // Every onset of the head's approaches — it came into the part's fields below the threshold
+  // and its activation passed the threshold there — is from at least 0.32 m, and it is kept
+  // off farther. An episode that begins above the threshold (the arm's turn sweeps a field's
+  // cone onto the head from the side; the hand's fields do at ≈ 22.7 s) has its onset in its
+  // first period, where the cone takes the head in, at whatever distance that is: no approach
+  // onset (its clearance is in the minimum below).
   int head_onsets = 0;
   for (const auto& robot : kArm)
     for (const auto& e : onsets(s, "head", robot)) {
+      if (e["onset_time_s"].get<double>() == e["t_enter_s"].get<double>()) continue;
       EXPECT_GE(e["onset_pps_d_m"].get<double>(), 0.32) << robot << " at " << e["onset_time_s"];
       ++head_onsets;
     }
-  EXPECT_GE(head_onsets, 1);
+  EXPECT_GE(head_onsets, 2) << "the head's approaches at the forearm and the hand";
   EXPECT_GE(armClearance(s, "head"), 0.10);
   EXPECT_GT(armClearance(s, "head"), armClearance(s, "l_hand"));
+  expectAtMostTwoSwitchesPerEpisode(s);
 }
 
 // Circle: before anyone comes the hand follows x_d itself (the circle fed forward), then the

@@ -111,5 +111,51 @@ TEST(Avoidance, TheRampMovesTheBoundContinuouslyFromNominalToTheLaw) {
   EXPECT_DOUBLE_EQ(hi[0], 0.4);
 }
 
+// The sign hold: s_j turning over for a few periods keeps the old direction's bound (fading
+// by `down` per period); a lasting turn lets the old bound fade out completely first, then
+// raises the new one by `up` per period. Reference: the bound's value period by period.
+TEST(Avoidance, TheSignHoldKeepsAJointsDirectionThroughABriefTurn) {
+  Matrix3Xn J = Matrix3Xn::Zero(3, 1);
+  J(0, 0) = 1.0;
+  std::array<bool, kMaxVars> affected{true};
+  const VecN nlo = VecN::Constant(1, -0.4), nhi = VecN::Constant(1, 0.4);
+  const AvoidanceTerms terms{AvoidanceLaw::kNormalized, 0.1, 0.0};
+  SignHold hold;
+  hold.up = 0.2;
+  hold.down = 0.25;
+  auto period = [&](const Eigen::Vector3d& n) {
+    VecN lo = nlo, hi = nhi, s;
+    reshapeVelocityBounds(J, n, 1.0, 1.0, terms, affected, nlo, nhi, lo, hi, s, &hold);
+    return std::pair{lo[0], hi[0]};
+  };
+  const Eigen::Vector3d toward = Eigen::Vector3d::UnitX(), away = -Eigen::Vector3d::UnitX();
+  // Engaged: s = −0.1, the upper bound at s (the paper's rule, no hold factor yet).
+  EXPECT_NEAR(period(toward).second, -0.1, 1e-15);
+  // Two periods of the opposite sign: the upper bound stays, its factor 0.75, then 0.5.
+  for (double f : {0.75, 0.5}) {
+    const auto [lo, hi] = period(away);
+    EXPECT_DOUBLE_EQ(lo, -0.4) << "the new direction waits";
+    EXPECT_NEAR(hi, 0.4 + f * (-0.1 - 0.4), 1e-15);
+  }
+  // Back: it rises again by 0.2 a period, to 1.
+  EXPECT_NEAR(period(toward).second, 0.4 + 0.7 * (-0.1 - 0.4), 1e-15);
+  EXPECT_NEAR(period(toward).second, 0.4 + 0.9 * (-0.1 - 0.4), 1e-15);
+  EXPECT_NEAR(period(toward).second, -0.1, 1e-15);
+  // A lasting turn: 0.75, 0.5, 0.25, 0 (released: the new direction taken, at factor 0), then
+  // the lower bound rises 0.2, 0.4, ...
+  for (double f : {0.75, 0.5, 0.25}) EXPECT_NEAR(period(away).second, 0.4 - f * 0.5, 1e-15);
+  const auto [lo0, hi0] = period(away);
+  EXPECT_DOUBLE_EQ(hi0, 0.4);
+  EXPECT_DOUBLE_EQ(lo0, -0.4);
+  for (double f : {0.2, 0.4}) {
+    const auto [lo, hi] = period(away);
+    EXPECT_NEAR(lo, -0.4 + f * (0.1 + 0.4), 1e-15);
+    EXPECT_DOUBLE_EQ(hi, 0.4);
+  }
+  // Released (the part's ramp at 0): the next engagement starts fresh in either direction.
+  hold.reset();
+  EXPECT_NEAR(period(toward).second, -0.1, 1e-15);
+}
+
 }  // namespace
 }  // namespace ppsbed::core::control
