@@ -9,6 +9,7 @@
 #include "scenarios/perception_profile.hpp"
 #include "scenarios/robot_frames.hpp"
 #include "scenarios/run_stages.hpp"
+#include "scenarios/skin_taxels.hpp"
 #include "scenarios/video_frame.hpp"
 
 namespace ppsbed::scenarios {
@@ -66,7 +67,7 @@ void setupRobot(const Scenario& sc, RunModel& m, RunState& s) {
 // world too: kinematic, no contact response, moved before every physics step whose contacts
 // are read; their contacts with the robot are recorded (events "physics_contact").
 void setupHuman(const Scenario& sc, RunModel& m, RunState& s) {
-  m.pps = core::pps::loadPpsModelFromConfig(section(sc, "pps"), sc.file);
+  m.pps = runPpsModel(sc, m.robot);  // the profile's skin parts
   s.pps_state = core::pps::PpsState(m.pps);
   for (int p = 0; p < core::kNumSkinParts; ++p)
     m.skin_link[p] = m.robot.linkIndex(std::string(core::kSkinPartFrames[p]));

@@ -1,7 +1,10 @@
 #include "scenarios/scenario.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "core/control/control_config.hpp"
 #include "core/kinematics/head.hpp"
@@ -89,8 +92,10 @@ cfg::NodePtr scenarioSchema() {
             {"position",
              Vector({0.0, 0.0, 0.6}, "X_WR: the root frame's origin in the world (m)", 3)},
             {"initial_joints_deg", OpenMap(Double(0.0, "joint value (deg)"),
-                                           "start configuration by URDF joint name; unnamed joints "
-                                           "at 0 (clamped to limits)")},
+                                           "start configuration by joint: the URDF's name or "
+                                           "the role's in the robot profile (l_elbow, "
+                                           "neck_pitch); unnamed joints at 0 (clamped to "
+                                           "limits)")},
             {"head", Map({{"neck_pitch_deg", Double(0.0, "neck pitch (deg)")},
                           {"neck_roll_deg", Double(0.0, "neck roll (deg)")},
                           {"neck_yaw_deg", Double(0.0, "neck yaw (deg)")},
@@ -273,13 +278,31 @@ void parseSafety(const YAML::Node& safety, Scenario& s) {
   s.safety.robot_uncertainty = safety["robot_uncertainty"].as<double>();
 }
 
-void parseRender(const YAML::Node& render, Scenario& s) {
+// The eyes' intrinsics: render.* where the file or --set gives them, else the robot
+// profile's (cameras.intrinsics), which then go into the resolved document so that
+// config.yaml replays the run; the schema's defaults where neither does.
+void cameraIntrinsics(const YAML::Node& given, Scenario& s) {
+  YAML::Node render = s.resolved["render"];
+  if (const auto& k = s.profile.intrinsics) {
+    const std::array<std::pair<const char*, double>, 6> values = {
+        {{"width", k->width}, {"height", k->height}, {"fx", k->fx}, {"fy", k->fy},
+         {"cx", k->cx}, {"cy", k->cy}}};
+    for (const auto& [key, v] : values) {
+      const bool set = given.IsMap() && given[key].IsDefined();
+      if (set || render[key].as<double>() == v) continue;  // equal: the document stays as is
+      const bool pixels = std::string(key) == "width" || std::string(key) == "height";
+      render[key] = pixels ? YAML::Node(static_cast<long>(v)) : cfg::numberNode(v);
+    }
+  }
   s.camera.width = render["width"].as<int>();
   s.camera.height = render["height"].as<int>();
   s.camera.fx = render["fx"].as<double>();
   s.camera.fy = render["fy"].as<double>();
   s.camera.cx = render["cx"].as<double>();
   s.camera.cy = render["cy"].as<double>();
+}
+
+void parseRender(const YAML::Node& render, Scenario& s) {
   s.environment.table = render["table"].as<bool>();
   s.environment.table_height = render["table_height"].as<double>();
   s.environment.table_centre_xy = {render["table_centre"][0].as<double>(),
@@ -312,6 +335,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   parseControl(r["control"], s);
   parseSafety(r["safety"], s);
   parseRender(r["render"], s);
+  const YAML::Node& given = doc;  // const: looking a key up adds nothing
+  cameraIntrinsics(given.IsMap() ? given["render"] : YAML::Node(), s);
   return s;
 }
 
@@ -321,6 +346,51 @@ core::kinematics::RobotModel loadRobot(const Scenario& s) {
   return m;
 }
 
+namespace {
+
+// The run's joint (its role's name) a robot.initial_joints_deg key names: the URDF's own name
+// of a joint the profile maps, else the name as the run's model has it (a role's, or a joint
+// the profile does not map). Unknown or fixed: ConfigError naming the key.
+const core::kinematics::Joint& namedJoint(const core::kinematics::RobotModel& robot,
+                                          const Scenario& s, const std::string& name) {
+  const std::string key = "robot.initial_joints_deg." + name;
+  const std::string joint = core::robot::jointRole(s.profile, name).value_or(name);
+  const auto it = std::find_if(robot.joints.begin(), robot.joints.end(),
+                               [&](const core::kinematics::Joint& j) { return j.name == joint; });
+  if (it == robot.joints.end()) {
+    std::vector<std::string> names = core::robot::profileJointNames(s.profile);
+    for (const auto& j : robot.joints) names.push_back(j.name);
+    const auto near = cfg::closestMatch(name, names);
+    throw cfg::ConfigError(s.file + ": key '" + key + "': expected a joint of " + s.urdf_path +
+                           " (its URDF name, or its role's in the robot profile " +
+                           s.profile.file + "), got '" + name + "'" +
+                           (near ? " (did you mean '" + *near + "'?)" : std::string()));
+  }
+  if (it->movable_index < 0) throw cfg::ConfigError(s.file + ": key '" + key + "': joint is fixed");
+  return *it;
+}
+
+// The fixed gaze, on the joints the profile gives; a non-zero angle for a joint it gives
+// none (head.joints.<role>: ""): ConfigError naming the key.
+void setGaze(const core::kinematics::RobotModel& robot, const Scenario& s, Eigen::VectorXd& q) {
+  const std::array<double, 6> values = core::kinematics::headJointValues(
+      {s.head[0], s.head[1], s.head[2], s.head[3], s.head[4], s.head[5]});
+  for (int k = 0; k < core::robot::kHeadJoints; ++k) {
+    const std::string role = core::robot::kHeadRoles[k];
+    if (!s.profile.head_joints[k].empty()) {
+      q[robot.joints[robot.jointIndex(role)].movable_index] = values[k];
+      continue;
+    }
+    if (values[k] != 0.0)
+      throw cfg::ConfigError(
+          s.file + ": key 'robot.head': expected no angle on " + role +
+          " (the robot profile " + s.profile.file + " gives no joint for it: head.joints." +
+          role + " is \"\"), got " + fmt::format("{:g} deg", values[k] / kDeg));
+  }
+}
+
+}  // namespace
+
 Eigen::VectorXd initialConfiguration(const core::kinematics::RobotModel& robot, const Scenario& s) {
   namespace kin = core::kinematics;
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(robot.numPositions());
@@ -328,17 +398,17 @@ Eigen::VectorXd initialConfiguration(const core::kinematics::RobotModel& robot, 
     const kin::Joint& j = robot.joints[robot.movable[k]];
     q0[k] = std::clamp(0.0, j.lower, j.upper);
   }
+  std::map<int, std::string> keys;  // movable index → the key that set it
   for (const auto& [name, value] : s.initial_joints) {
-    const std::string key = "robot.initial_joints_deg." + name;
-    if (!std::any_of(robot.joints.begin(), robot.joints.end(),
-                     [&](const kin::Joint& j) { return j.name == name; }))
-      throw cfg::ConfigError(s.file + ": key '" + key + "': no such joint in " + s.urdf_path);
-    const kin::Joint& j = robot.joints[robot.jointIndex(name)];
-    if (j.movable_index < 0) throw cfg::ConfigError(s.file + ": key '" + key + "': joint is fixed");
+    const kin::Joint& j = namedJoint(robot, s, name);
+    const auto [it, fresh] = keys.emplace(j.movable_index, name);
+    if (!fresh)
+      throw cfg::ConfigError(s.file + ": key 'robot.initial_joints_deg." + name +
+                             "': expected each joint once, got the joint of key '" + it->second +
+                             "' again");
     q0[j.movable_index] = std::clamp(value, j.lower, j.upper);
   }
-  const kin::HeadAngles head{s.head[0], s.head[1], s.head[2], s.head[3], s.head[4], s.head[5]};
-  kin::setHeadJoints(robot, head, q0);
+  setGaze(robot, s, q0);
   return q0;
 }
 

@@ -34,7 +34,7 @@ int TaxelLayout::size() const {
   return n;
 }
 
-TaxelLayout loadTaxelLayout(const std::string& path) {
+TaxelLayout readTaxelRows(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw config::ConfigError(path + ": cannot open the PPS taxel layout");
   TaxelLayout layout;
@@ -96,6 +96,11 @@ TaxelLayout loadTaxelLayout(const std::string& path) {
     list.push_back(t);
   }
   if (!header_seen) throw config::ConfigError(path + ": empty PPS taxel layout (no header)");
+  return layout;
+}
+
+TaxelLayout loadTaxelLayout(const std::string& path) {
+  TaxelLayout layout = readTaxelRows(path);
   for (int i = 0; i < kNumSkinParts; ++i)
     if (layout.parts[i].empty())
       throw config::ConfigError(path + ": skin part '" + std::string(kSkinPartNames[i]) +

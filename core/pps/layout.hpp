@@ -30,6 +30,8 @@ struct TaxelLayout {
 // a duplicate id, a part with no taxel: config::ConfigError naming file:line and column.
 // Normals are renormalised to unit length.
 TaxelLayout loadTaxelLayout(const std::string& path);
+// The same checks but a part may have no rows (a robot profile's taxel file of one part).
+TaxelLayout readTaxelRows(const std::string& path);
 
 // The layout as CSV, in the file's format (deterministic: %.6f).
 std::string layoutCsv(const TaxelLayout& layout);

@@ -128,8 +128,16 @@ void readController(const YAML::Node& c, RobotProfile& p, std::vector<std::strin
     const std::string role = kv.first.as<std::string>();
     const std::string key = "controller.limits_deg." + role;
     if (std::find(roles.begin(), roles.end(), role) == roles.end()) {
-      const auto near = cfg::closestMatch(role, roles);
-      problems.push_back("key '" + key + "': unknown joint role" +
+      // Limits are by role for both arms, not by URDF joint: say which role a joint plays.
+      std::optional<std::string> near;
+      for (const ArmProfile& arm : p.arms)
+        for (int k = 0; k < kArmJoints; ++k)
+          if (arm.joints[k] == role) near = kArmRoles[k];
+      const std::string what = near ? "expected a joint role (both arms), got the URDF joint '" +
+                                          role + "'"
+                                    : "unknown joint role";
+      if (!near) near = cfg::closestMatch(role, roles);
+      problems.push_back("key '" + key + "': " + what +
                          (near ? " (did you mean '" + *near + "'?)"
                                : "; expected one of " + fmt::format("{}", fmt::join(roles, ", "))));
       continue;
@@ -193,8 +201,9 @@ config::NodePtr robotProfileSchema() {
       {"controller",
        Map({{"limits_deg",
              OpenMap(Vector({}, "[lower, upper] (deg)", 2),
-                     "joint limits by role (torso_pitch, shoulder_pitch, elbow, ...), "
-                     "intersected with the URDF's when control.real_robot_limits")},
+                     "joint limits by role, for both arms (torso_pitch, shoulder_pitch, elbow, "
+                     "..., not URDF joint names), intersected with the URDF's when "
+                     "control.real_robot_limits")},
             {"shoulder_cables",
              Bool(true, "the iCub's shoulder cable-length constraints apply to this robot")}})},
       {"parts", OpenMap(List(String("", "URDF link")),
@@ -274,5 +283,23 @@ RobotProfile loadRobotProfile(const std::string& path) {
 }
 
 RobotProfile defaultRobotProfile() { return loadRobotProfile(defaultProfileDir() + "/icub.yaml"); }
+
+std::optional<std::string> jointRole(const RobotProfile& p, const std::string& joint) {
+  for (int a = 0; a < 2; ++a)
+    for (int k = 0; k < kArmJoints; ++k)
+      if (p.arms[a].joints[k] == joint)
+        return (k < 3 ? "" : std::string(a == 0 ? "l_" : "r_")) + kArmRoles[k];
+  for (int k = 0; k < kHeadJoints; ++k)
+    if (!joint.empty() && p.head_joints[k] == joint) return std::string(kHeadRoles[k]);
+  return std::nullopt;
+}
+
+std::vector<std::string> profileJointNames(const RobotProfile& p) {
+  std::vector<std::string> names;
+  for (const ArmProfile& arm : p.arms) names.insert(names.end(), arm.joints.begin(), arm.joints.end());
+  for (const std::string& j : p.head_joints)
+    if (!j.empty()) names.push_back(j);
+  return names;
+}
 
 }  // namespace ppsbed::core::robot

@@ -101,4 +101,11 @@ RobotProfile loadRobotProfile(const std::string& path);
 // The default profile (models/robots/icub.yaml).
 RobotProfile defaultRobotProfile();
 
+// The role a URDF joint plays in the profile (an arm chain's, with its arm's prefix for the
+// arm joints: l_elbow; a gaze role: eyes_tilt), or nullopt when the profile names no such
+// joint. A run's model carries the roles' names (profile_apply.hpp).
+std::optional<std::string> jointRole(const RobotProfile& profile, const std::string& urdf_joint);
+// Every URDF joint name the profile gives (arm chains, then gaze), for suggestions.
+std::vector<std::string> profileJointNames(const RobotProfile& profile);
+
 }  // namespace ppsbed::core::robot

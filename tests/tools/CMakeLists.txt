@@ -17,7 +17,8 @@ add_executable(tools_cli_tests
   render_run_test.cpp human_test.cpp run_config_test.cpp cli_hostile_test.cpp run_signal_test.cpp
   campaign_test.cpp report_test.cpp episode_table_test.cpp
   ${PROJECT_SOURCE_DIR}/tools/ppsbed/episode_table.cpp
-  cli_model_test.cpp cli_human_test.cpp bench_perception_test.cpp bench_perception_badinput_test.cpp)
+  cli_model_test.cpp cli_human_test.cpp bench_perception_test.cpp bench_perception_badinput_test.cpp
+  cli_profile_badinput_test.cpp)
 target_link_libraries(tools_cli_tests PRIVATE ppsbed_batch ppsbed::opencv ppsbed::eigen
   nlohmann_json::nlohmann_json ppsbed_test_main)
 target_compile_definitions(tools_cli_tests PRIVATE PPSBED_EXE="$<TARGET_FILE:ppsbed>")

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <fstream>
+#include <regex>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -142,4 +144,63 @@ TEST(RenderRun, BadRunFolderOrTime) {
   const auto both = runPpsbed(
       {"render", "--run", (dir / "run").string(), "--robot-only", "--out", (dir / "o").string()});
   EXPECT_EQ(both.code, 2) << both.output;
+}
+
+// A robot profile with its own cameras — both fixed in the world, looking along −x_W (at the
+// person) with image right = +y_W and down = −z_W, 7 cm apart along +y_W — and intrinsics of
+// its own: `ppsbed render` draws at the profile's size and its keypoints project by the
+// pinhole model of those numbers from that pose; an oracle2d run (true 2D keypoints, then
+// the renderer's images through SGBM and triangulation) puts the keypoints where they are,
+// which it can only do if the stereo geometry has the same cameras as the rendering.
+TEST(RenderRun, TheProfilesCamerasAndIntrinsicsRenderAndTriangulate) {
+  const fs::path dir = freshDir("render_profile_cameras");
+  std::string p = readFile(std::string(PPSBED_SOURCE_DIR) + "/models/robots/icub.yaml");
+  p = std::regex_replace(p, std::regex("urdf: \\.\\./icub/"),
+                         "urdf: " + std::string(PPSBED_SOURCE_DIR) + "/models/icub/");
+  p = std::regex_replace(
+      p, std::regex("left: \\{link: l_eye_camera\\}\n  right: \\{link: r_eye_camera\\}\n  "
+                    "intrinsics: \\{[^}]*\\}"),
+      "left: {link: world, xyz: [-0.1, -0.035, 1.45], rpy_deg: [-90, 0, 90]}\n"
+      "  right: {link: world, xyz: [-0.1, 0.035, 1.45], rpy_deg: [-90, 0, 90]}\n"
+      "  intrinsics: {width: 224, height: 200, fx: 140, fy: 135, cx: 110.5, cy: 96}");
+  ASSERT_TRUE(contains(p, "fx: 140"));
+  std::ofstream(dir / "cams.yaml") << p;
+  const std::string scenario = std::string(PPSBED_SOURCE_DIR) + "/scenarios/static_reach.yaml";
+  const auto r = runPpsbed({"render", scenario, "--at", "0.5", "--out", (dir / "f").string(),
+                            "--set", "robot.profile=" + (dir / "cams.yaml").string()});
+  ASSERT_EQ(r.code, 0) << r.output;
+  const cv::Mat left = cv::imread((dir / "f" / "left.png").string());
+  EXPECT_EQ(left.cols, 224);
+  EXPECT_EQ(left.rows, 200);
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear().col(0) = Eigen::Vector3d(0, 1, 0);
+  X_WC.linear().col(1) = Eigen::Vector3d(0, 0, -1);
+  X_WC.linear().col(2) = Eigen::Vector3d(-1, 0, 0);
+  X_WC.translation() = Eigen::Vector3d(-0.1, -0.035, 1.45);
+  const Eigen::Isometry3d X_RW(Eigen::Translation3d(0, 0, -1.25));  // static_reach's root
+  const auto j = nlohmann::json::parse(readFile(dir / "f" / "keypoints.json"));
+  int n = 0;
+  for (const auto& [name, k] : j["keypoints"].items()) {
+    if (!k["left"]["in_image"].get<bool>()) continue;
+    const Eigen::Vector3d p_R(k["p_R"][0].get<double>(), k["p_R"][1].get<double>(),
+                              k["p_R"][2].get<double>());
+    const Eigen::Vector3d p_C = X_WC.inverse() * (X_RW.inverse() * p_R);
+    const Eigen::Vector2d uv(140 * p_C.x() / p_C.z() + 110.5, 135 * p_C.y() / p_C.z() + 96);
+    EXPECT_LT((uv - Eigen::Vector2d(k["left"]["uv"][0].get<double>(),
+                                    k["left"]["uv"][1].get<double>()))
+                  .norm(),
+              1e-6)
+        << name;
+    ++n;
+  }
+  EXPECT_GE(n, 5);
+  std::vector<std::string> args = {"run", scenario, "--quiet", "--out", (dir / "run").string(),
+                                   "--set", "robot.profile=" + (dir / "cams.yaml").string(),
+                                   "--set", "perception.keypoints=oracle2d", "--set",
+                                   "duration_s=1"};
+  const auto run = runPpsbed(args);
+  ASSERT_EQ(run.code, 0) << run.output;
+  const auto s = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
+  EXPECT_GT(s["perception_error_m"]["all"]["samples"].get<int>(), 50) << s["perception_error_m"];
+  EXPECT_LT(s["perception_error_m"]["all"]["median"].get<double>(), 0.03) << s["perception_error_m"];
 }

@@ -2,12 +2,15 @@
 // modulated activation a(d)·(1 + V) against the field input d as CSV (1 mm steps, 0 to
 // 0.45 m) after two comment lines, the second giving the threshold crossing distance.
 // ppsbed pps layout [--models DIR]: prints the taxel layout (part, frame, id, position and
-// normal in the part's frame) as CSV.
+// normal in the part's frame) as CSV; with --scenario FILE [--set k=v ...], the layout a run
+// of that scenario uses (its robot profile's taxel files and generated taxels included).
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "core/pps/pps.hpp"
+#include "scenarios/skin_taxels.hpp"
 #include "tools/ppsbed/command.hpp"
 
 namespace {
@@ -19,6 +22,8 @@ struct Options {
   std::string models_dir = pps::defaultPpsModelDir();
   double valence = 0.0;
   double threshold = pps::kDefaultThreshold;
+  std::string scenario;           // layout: the run's
+  std::vector<std::string> sets;  // its overrides
 };
 
 void printCurve(const Options& o) {
@@ -50,7 +55,14 @@ void printCurve(const Options& o) {
 }
 
 void printLayout(const Options& o) {
-  const pps::TaxelLayout l = pps::loadTaxelLayout(o.models_dir + "/taxels.csv");
+  namespace sc = ppsbed::scenarios;
+  const pps::TaxelLayout l =
+      o.scenario.empty()
+          ? pps::loadTaxelLayout(o.models_dir + "/taxels.csv")
+          : [&] {
+              const sc::Scenario s = sc::loadScenario(o.scenario, o.sets);
+              return sc::runPpsModel(s, sc::loadRobot(s)).layout;
+            }();
   std::printf("# %d taxels from %s\n", l.size(), l.source.c_str());
   std::printf("part,frame,id,x,y,z,nx,ny,nz\n");
   for (int s = 0; s < ppsbed::core::kNumSkinParts; ++s)
@@ -74,6 +86,8 @@ void setup(CLI::App& app) {
   curve->callback([opts] { printCurve(*opts); });
   auto* layout = app.add_subcommand("layout", "the taxel layout (CSV)");
   layout->add_option("--models", opts->models_dir, "PPS model folder")->capture_default_str();
+  layout->add_option("--scenario", opts->scenario, "the layout a run of this scenario uses");
+  layout->add_option("--set", opts->sets, "scenario override a.b=value (with --scenario)");
   layout->callback([opts] { printLayout(*opts); });
 }
 
