@@ -284,12 +284,15 @@ void parseSafety(const YAML::Node& safety, Scenario& s) {
 void cameraIntrinsics(const YAML::Node& given, Scenario& s) {
   YAML::Node render = s.resolved["render"];
   if (const auto& k = s.profile.intrinsics) {
-    const std::array<std::pair<const char*, double>, 6> values = {
-        {{"width", k->width}, {"height", k->height}, {"fx", k->fx}, {"fy", k->fy},
-         {"cx", k->cx}, {"cy", k->cy}}};
+    const std::array<std::pair<const char*, double>, 6> values = {{{"width", k->width},
+                                                                   {"height", k->height},
+                                                                   {"fx", k->fx},
+                                                                   {"fy", k->fy},
+                                                                   {"cx", k->cx},
+                                                                   {"cy", k->cy}}};
     for (const auto& [key, v] : values) {
-      const bool set = given.IsMap() && given[key].IsDefined();
-      if (set || render[key].as<double>() == v) continue;  // equal: the document stays as is
+      const bool set = given.IsMap() && given[key].IsDefined();  // an invalid node: not defined
+      if (set || render[key].as<double>() == v) continue;        // equal: the document stays as is
       const bool pixels = std::string(key) == "width" || std::string(key) == "height";
       render[key] = pixels ? YAML::Node(static_cast<long>(v)) : cfg::numberNode(v);
     }
@@ -336,7 +339,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   parseSafety(r["safety"], s);
   parseRender(r["render"], s);
   const YAML::Node& given = doc;  // const: looking a key up adds nothing
-  cameraIntrinsics(given.IsMap() ? given["render"] : YAML::Node(), s);
+  const YAML::Node render = given.IsMap() ? given["render"] : YAML::Node();
+  cameraIntrinsics(render.IsDefined() ? render : YAML::Node(), s);
   return s;
 }
 
@@ -362,8 +366,8 @@ const core::kinematics::Joint& namedJoint(const core::kinematics::RobotModel& ro
     for (const auto& j : robot.joints) names.push_back(j.name);
     const auto near = cfg::closestMatch(name, names);
     throw cfg::ConfigError(s.file + ": key '" + key + "': expected a joint of " + s.urdf_path +
-                           " (its URDF name, or its role's in the robot profile " +
-                           s.profile.file + "), got '" + name + "'" +
+                           " (its URDF name, or its role's in the robot profile " + s.profile.file +
+                           "), got '" + name + "'" +
                            (near ? " (did you mean '" + *near + "'?)" : std::string()));
   }
   if (it->movable_index < 0) throw cfg::ConfigError(s.file + ": key '" + key + "': joint is fixed");
@@ -382,10 +386,10 @@ void setGaze(const core::kinematics::RobotModel& robot, const Scenario& s, Eigen
       continue;
     }
     if (values[k] != 0.0)
-      throw cfg::ConfigError(
-          s.file + ": key 'robot.head': expected no angle on " + role +
-          " (the robot profile " + s.profile.file + " gives no joint for it: head.joints." +
-          role + " is \"\"), got " + fmt::format("{:g} deg", values[k] / kDeg));
+      throw cfg::ConfigError(s.file + ": key 'robot.head': expected no angle on " + role +
+                             " (the robot profile " + s.profile.file +
+                             " gives no joint for it: head.joints." + role + " is \"\"), got " +
+                             fmt::format("{:g} deg", values[k] / kDeg));
   }
 }
 

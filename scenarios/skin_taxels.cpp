@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/config/schema.hpp"
+#include "core/pps/config.hpp"
 #include "sim/world/link_surface.hpp"
 
 namespace ppsbed::scenarios {
@@ -26,10 +27,10 @@ std::vector<pps::Taxel> spreadOnLink(const core::robot::RobotProfile& p, const k
   const int F = m.linkIndex(std::string(core::kSkinPartFrames[s]));
   std::vector<Eigen::Isometry3d> X_RL;
   kin::linkPoses(m, Eigen::VectorXd::Zero(m.numPositions()), X_RL);
-  const Eigen::Isometry3d X_FL = X_RL[static_cast<std::size_t>(F)].inverse() *
-                                 X_RL[static_cast<std::size_t>(L)];
-  pps::SurfaceMesh surface = sim::world::linkSurface(m.links[static_cast<std::size_t>(L)],
-                                                     part.geometry == "visual");
+  const Eigen::Isometry3d X_FL =
+      X_RL[static_cast<std::size_t>(F)].inverse() * X_RL[static_cast<std::size_t>(L)];
+  pps::SurfaceMesh surface =
+      sim::world::linkSurface(m.links[static_cast<std::size_t>(L)], part.geometry == "visual");
   for (Eigen::Vector3d& v : surface.vertices) v = X_FL * v;
   for (Eigen::Vector3d& n : surface.normals) n = X_FL.linear() * n;
   pps::SpreadRequest r;
@@ -39,8 +40,9 @@ std::vector<pps::Taxel> spreadOnLink(const core::robot::RobotProfile& p, const k
   try {
     return pps::spreadTaxels(surface, r);
   } catch (const std::invalid_argument& e) {
-    fail(p, key, "expected taxels on the " + part.geometry + " surface of link '" +
-                     part.frame.link + "', got none: " + e.what());
+    fail(p, key,
+         "expected taxels on the " + part.geometry + " surface of link '" + part.frame.link +
+             "', got none: " + e.what());
   }
 }
 

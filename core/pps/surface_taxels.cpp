@@ -34,8 +34,8 @@ std::vector<Candidate> drawCandidates(const SurfaceMesh& m, const std::vector<do
                                    cumulative.begin());
     const int tri = std::min(t, static_cast<int>(cumulative.size()) - 1);
     const double s = std::sqrt(unit(rng)), u = unit(rng);  // uniform in the triangle
-    const Eigen::Vector3d p = (1 - s) * corner(m, tri, 0) + s * (1 - u) * corner(m, tri, 1) +
-                              s * u * corner(m, tri, 2);
+    const Eigen::Vector3d p =
+        (1 - s) * corner(m, tri, 0) + s * (1 - u) * corner(m, tri, 1) + s * u * corner(m, tri, 2);
     if (!r.region || r.region->contains(p)) out.push_back({p, tri});
   }
   return out;
@@ -83,13 +83,14 @@ std::vector<Taxel> spreadTaxels(const SurfaceMesh& m, const SpreadRequest& r) {
   double area = 0.0;
   for (std::size_t t = 0; 3 * t + 2 < m.indices.size(); ++t) {
     const int i = static_cast<int>(t);
-    area += 0.5 * (corner(m, i, 1) - corner(m, i, 0)).cross(corner(m, i, 2) - corner(m, i, 0)).norm();
+    area +=
+        0.5 * (corner(m, i, 1) - corner(m, i, 0)).cross(corner(m, i, 2) - corner(m, i, 0)).norm();
     cumulative.push_back(area);
   }
   if (!(area > 0.0)) throw std::invalid_argument("the surface has no area");
   // Enough candidates that the spread is even (≥ 20 per taxel), bounded in time.
-  const int wanted = std::clamp(static_cast<int>(std::lround(r.density_per_m2 * area)), 1,
-                                r.max_taxels);
+  const int wanted =
+      std::clamp(static_cast<int>(std::lround(r.density_per_m2 * area)), 1, r.max_taxels);
   const int draws = std::clamp(40 * wanted, 4000, 200000);
   const std::vector<Candidate> c = drawCandidates(m, cumulative, draws, r);
   if (c.empty()) throw std::invalid_argument("no part of the surface lies inside the region");

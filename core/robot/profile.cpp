@@ -133,9 +133,9 @@ void readController(const YAML::Node& c, RobotProfile& p, std::vector<std::strin
       for (const ArmProfile& arm : p.arms)
         for (int k = 0; k < kArmJoints; ++k)
           if (arm.joints[k] == role) near = kArmRoles[k];
-      const std::string what = near ? "expected a joint role (both arms), got the URDF joint '" +
-                                          role + "'"
-                                    : "unknown joint role";
+      const std::string what =
+          near ? "expected a joint role (both arms), got the URDF joint '" + role + "'"
+               : "unknown joint role";
       if (!near) near = cfg::closestMatch(role, roles);
       problems.push_back("key '" + key + "': " + what +
                          (near ? " (did you mean '" + *near + "'?)"
@@ -296,7 +296,8 @@ std::optional<std::string> jointRole(const RobotProfile& p, const std::string& j
 
 std::vector<std::string> profileJointNames(const RobotProfile& p) {
   std::vector<std::string> names;
-  for (const ArmProfile& arm : p.arms) names.insert(names.end(), arm.joints.begin(), arm.joints.end());
+  for (const ArmProfile& arm : p.arms)
+    names.insert(names.end(), arm.joints.begin(), arm.joints.end());
   for (const std::string& j : p.head_joints)
     if (!j.empty()) names.push_back(j);
   return names;

@@ -56,8 +56,8 @@ void cylinder(Surface& s, const Eigen::Isometry3d& X_LG, double r, double length
 void sphere(Surface& s, const Eigen::Isometry3d& X_LG, double r) {
   auto at = [r](int ring, int k) {
     const double theta = M_PI * ring / (kSides / 2), phi = 2 * M_PI * k / kSides;
-    return Eigen::Vector3d(r * std::sin(theta) * std::cos(phi),
-                           r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
+    return Eigen::Vector3d(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi),
+                           r * std::cos(theta));
   };
   for (int ring = 0; ring < kSides / 2; ++ring)
     for (int k = 0; k < kSides; ++k) {

@@ -44,7 +44,8 @@ std::pair<double, std::size_t> clearanceDifference(const std::string& a, const s
       ADD_FAILURE() << name << " differs in presence or length";
       continue;
     }
-    for (std::size_t i = 0; i < values.size(); ++i, ++n) worst = std::max(worst, std::abs(values[i] - it->second[i]));
+    for (std::size_t i = 0; i < values.size(); ++i, ++n)
+      worst = std::max(worst, std::abs(values[i] - it->second[i]));
   }
   return {worst, n};
 }
@@ -55,11 +56,50 @@ class ProfileAcceptance : public testing::TestWithParam<std::string> {};
 // Oracle perception, the whole scenario: the clearances agree to 1e-6 m every period.
 TEST_P(ProfileAcceptance, OracleRunsFromTheIcubModelsNamingGiveTheSameClearances) {
   const std::vector<std::string> sets = {"perception.keypoints=oracle"};
-  const auto [worst, n] =
-      clearanceDifference(runOf(GetParam(), sets, false, "oracle"), runOf(GetParam(), sets, true, "oracle"));
+  const auto [worst, n] = clearanceDifference(runOf(GetParam(), sets, false, "oracle"),
+                                              runOf(GetParam(), sets, true, "oracle"));
   EXPECT_GT(n, 1000u);
   EXPECT_LE(worst, 1e-6) << GetParam() << ": over " << n << " values";
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperScenarios, ProfileAcceptance,
                          testing::Values("static_reach", "hand_vs_head", "circle"));
+
+// BlazePose on a short window (static_reach to 3.5 s takes in the hand's first approach and
+// the avoidance's onset at 2.7 s; the others their first 2 s): the eyes of the icub_models
+// profile (the eye links turned 90° about x) are the URDF's eye camera frames to the last bit,
+// so the renders, the network's keypoints and everything after them are the same; asserted as
+// the same clearances and the same perceived keypoints to 1e-6 (m) every period. (Measured:
+// the two runs' timeseries.csv are identical byte for byte.)
+struct Window {
+  std::string scenario;
+  double duration_s;
+};
+void PrintTo(const Window& w, std::ostream* os) { *os << w.scenario; }
+class ProfileAcceptanceBlazePose : public testing::TestWithParam<Window> {};
+
+TEST_P(ProfileAcceptanceBlazePose, BlazePoseRunsFromTheIcubModelsNamingPerceiveTheSame) {
+  const std::vector<std::string> sets = {"perception.keypoints=blazepose",
+                                         "duration_s=" + std::to_string(GetParam().duration_s)};
+  const std::string a = runOf(GetParam().scenario, sets, false, "blazepose");
+  const std::string b = runOf(GetParam().scenario, sets, true, "blazepose");
+  const auto [worst, n] = clearanceDifference(a, b);
+  EXPECT_GT(n, 1000u);
+  EXPECT_LE(worst, 1e-6) << GetParam().scenario;
+  const auto pa = timeseriesColumns(a, "perc_"), pb = timeseriesColumns(b, "perc_");
+  ASSERT_EQ(pa.size(), pb.size());
+  std::size_t seen = 0;
+  for (const auto& [name, values] : pa)
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double o = pb.at(name).at(i);
+      EXPECT_EQ(std::isnan(values[i]), std::isnan(o)) << name << " row " << i;
+      if (std::isnan(values[i]) || std::isnan(o)) continue;
+      EXPECT_NEAR(values[i], o, 1e-6) << name << " row " << i;
+      ++seen;
+    }
+  EXPECT_GT(seen, 100u) << "BlazePose perceived nobody";
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperScenarios, ProfileAcceptanceBlazePose,
+                         testing::Values(Window{"static_reach", 3.5}, Window{"hand_vs_head", 2.0},
+                                         Window{"circle", 2.0}));

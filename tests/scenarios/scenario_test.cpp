@@ -69,8 +69,8 @@ TEST(ScenarioProfile, TheIcubProfileGivesTodaysIntrinsicsAndLeavesTheDocumentAlo
   EXPECT_EQ(s.camera.cy, 120.0);
   // config.yaml's render section: the schema's defaults as they were written before.
   EXPECT_EQ(ppsbed::core::config::toYaml(s.resolved["render"]),
-            ppsbed::core::config::toYaml(
-                ppsbed::core::config::resolve(*sc::scenarioSchema(), YAML::Load("{}"), "x")["render"]));
+            ppsbed::core::config::toYaml(ppsbed::core::config::resolve(
+                *sc::scenarioSchema(), YAML::Load("{}"), "x")["render"]));
 }
 
 TEST(ScenarioProfile, TheProfilesIntrinsicsApplyUnlessTheScenarioSetsThem) {
@@ -124,7 +124,10 @@ TEST(ScenarioProfile, InitialJointsByTheUrdfsNameOrTheRoles) {
     return std::string();
   };
   const std::string unknown = error({"robot.initial_joints_deg.l_elbow_jiont=50"});
-  EXPECT_NE(unknown.find("key 'robot.initial_joints_deg.l_elbow_jiont': expected a joint of " + u),
+  EXPECT_NE(unknown.find("key 'robot.initial_joints_deg.l_elbow_jiont': expected a joint of "),
+            std::string::npos)
+      << unknown;
+  EXPECT_NE(unknown.find("elbow_joint.urdf (its URDF name, or its role's in the robot profile "),
             std::string::npos)
       << unknown;
   EXPECT_NE(unknown.find("(did you mean 'l_elbow_joint'?)"), std::string::npos) << unknown;

@@ -44,24 +44,28 @@ std::string csv(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(SkinTaxelsBadInput, AMalformedTaxelFileNamesTheKeyTheFileAndTheLine) {
-  const std::string f = csv("bad_taxels.csv", "part,id,x,y,z,nx,ny,nz\nl_hand,0,0.1,zero,0,0,0,1\n");
-  const std::string e = errorWith("l_hand: {link: l_hand_dh_frame, taxels: " + f + "}", "malformed");
-  EXPECT_NE(e.find("malformed.yaml: key 'skin.l_hand.taxels': " + f + ":2: column 'y': expected a "
+  const std::string f =
+      csv("bad_taxels.csv", "part,id,x,y,z,nx,ny,nz\nl_hand,0,0.1,zero,0,0,0,1\n");
+  const std::string e =
+      errorWith("l_hand: {link: l_hand_dh_frame, taxels: " + f + "}", "malformed");
+  EXPECT_NE(e.find("malformed.yaml: key 'skin.l_hand.taxels': " + f +
+                   ":2: column 'y': expected a "
                    "finite number, got 'zero'"),
             std::string::npos)
       << e;
   const std::string h = csv("no_header.csv", "l_hand,0,0,0,0,0,0,1\n");
   const std::string eh = errorWith("l_hand: {link: l_hand_dh_frame, taxels: " + h + "}", "header");
-  EXPECT_NE(eh.find("key 'skin.l_hand.taxels': " + h + ":1: expected the header"), std::string::npos)
+  EXPECT_NE(eh.find("key 'skin.l_hand.taxels': " + h + ":1: expected the header"),
+            std::string::npos)
       << eh;
 }
 
 TEST(SkinTaxelsBadInput, ATaxelFileWithoutRowsOfItsPart) {
   const std::string f = csv("right_only.csv", "part,id,x,y,z,nx,ny,nz\nr_hand,0,0,0,0,0,0,1\n");
   const std::string e = errorWith("l_hand: {link: l_hand_dh_frame, taxels: " + f + "}", "other");
-  EXPECT_NE(e.find("key 'skin.l_hand.taxels': expected rows of part 'l_hand' in '" + f +
-                   "', got none"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("key 'skin.l_hand.taxels': expected rows of part 'l_hand' in '" + f + "', got none"),
+      std::string::npos)
       << e;
 }
 

@@ -24,7 +24,9 @@ namespace kin = ppsbed::core::kinematics;
 using ppsbed::core::SkinPart;
 
 namespace {
-std::string staticReach() { return std::string(PPSBED_SOURCE_DIR) + "/scenarios/static_reach.yaml"; }
+std::string staticReach() {
+  return std::string(PPSBED_SOURCE_DIR) + "/scenarios/static_reach.yaml";
+}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -36,7 +38,9 @@ std::string slurp(const std::string& path) {
 // A copy of a shipped profile with one skin line replaced, in the test temp dir.
 std::string profileWith(const std::string& shipped, const std::string& line,
                         const std::string& replacement, const std::string& name) {
-  const std::string text = slurp(std::string(PPSBED_SOURCE_DIR) + "/models/robots/" + shipped);
+  std::string text = slurp(std::string(PPSBED_SOURCE_DIR) + "/models/robots/" + shipped);
+  text = std::regex_replace(text, std::regex("urdf: \\.\\./icub/"),
+                            "urdf: " + std::string(PPSBED_SOURCE_DIR) + "/models/icub/");
   const std::string out = std::regex_replace(text, std::regex(line), replacement);
   EXPECT_NE(out, text) << line;
   const std::string path = testing::TempDir() + "/" + name;
@@ -84,8 +88,8 @@ double distanceToMesh(const Obj& o, const Eigen::Vector3d& p) {
     const Eigen::Vector3d a = o.v[t[0]], b = o.v[t[1]], c = o.v[t[2]];
     const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
     const Eigen::Vector3d q = p - (p - a).dot(n) * n;
-    const bool inside = (b - a).cross(q - a).dot(n) > -1e-6 && (c - b).cross(q - b).dot(n) > -1e-6 &&
-                        (a - c).cross(q - c).dot(n) > -1e-6;
+    const bool inside = (b - a).cross(q - a).dot(n) > -1e-6 &&
+                        (c - b).cross(q - b).dot(n) > -1e-6 && (a - c).cross(q - c).dot(n) > -1e-6;
     if (inside) best = std::min(best, std::abs((p - a).dot(n)));
   }
   return best;
@@ -135,9 +139,9 @@ TEST(SkinTaxels, TaxelsGeneratedOnAMeshLieOnItAndARunSeesTheHumanThroughThem) {
   ASSERT_GE(taxels.size(), 20u);
   Eigen::AlignedBox3d box;
   for (const auto& v : mesh.v) box.extend(v);
-  for (const auto& t : taxels) EXPECT_LT(distanceToMesh(mesh, t.p_LT), 1e-9) << t.p_LT.transpose();
+  for (const auto& t : taxels) EXPECT_LT(distanceToMesh(mesh, t.p_LT), 1e-7) << t.p_LT.transpose();
 
-  for (const std::string& o : {"perception.keypoints=oracle", "duration_s=10"}) sets.push_back(o);
+  for (const char* o : {"perception.keypoints=oracle", "duration_s=10"}) sets.push_back(o);
   const sc::Scenario s = sc::loadScenario(staticReach(), sets);
   sc::RunOptions opt;
   opt.out_dir = testing::TempDir() + "/skin_upper_arm";

@@ -4,10 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <fstream>
-#include <regex>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <regex>
 #include <sstream>
 
 #include "tests/core/kinematics/dh_reference.hpp"
@@ -154,20 +154,35 @@ TEST(RenderRun, BadRunFolderOrTime) {
 // which it can only do if the stereo geometry has the same cameras as the rendering.
 TEST(RenderRun, TheProfilesCamerasAndIntrinsicsRenderAndTriangulate) {
   const fs::path dir = freshDir("render_profile_cameras");
-  std::string p = readFile(std::string(PPSBED_SOURCE_DIR) + "/models/robots/icub.yaml");
-  p = std::regex_replace(p, std::regex("urdf: \\.\\./icub/"),
-                         "urdf: " + std::string(PPSBED_SOURCE_DIR) + "/models/icub/");
-  p = std::regex_replace(
-      p, std::regex("left: \\{link: l_eye_camera\\}\n  right: \\{link: r_eye_camera\\}\n  "
-                    "intrinsics: \\{[^}]*\\}"),
-      "left: {link: world, xyz: [-0.1, -0.035, 1.45], rpy_deg: [-90, 0, 90]}\n"
-      "  right: {link: world, xyz: [-0.1, 0.035, 1.45], rpy_deg: [-90, 0, 90]}\n"
-      "  intrinsics: {width: 224, height: 200, fx: 140, fy: 135, cx: 110.5, cy: 96}");
+  // On the icub-models package, which has no eye camera links for the frames to clash with.
+  const auto gen = runProgram({"/usr/bin/python3",
+                               std::string(PPSBED_SOURCE_DIR) + "/tools/gen_icub_models_naming.py",
+                               (dir / "pkgs").string()});
+  ASSERT_EQ(gen.code, 0) << gen.output;
+  std::string p = readFile(std::string(PPSBED_SOURCE_DIR) + "/models/robots/icub_models.yaml");
+  p = std::regex_replace(p,
+                         std::regex("left: \\{link: l_eye, rpy_deg: \\[90, 0, 0\\]\\}\n  right: "
+                                    "\\{link: r_eye, rpy_deg: \\[90, 0, 0\\]\\}\n  intrinsics: "
+                                    "\\{[^}]*\\}"),
+                         "left: {link: world, xyz: [-0.1, -0.035, 1.2], rpy_deg: [-90, 0, 90]}\n"
+                         "  right: {link: world, xyz: [-0.1, 0.035, 1.2], rpy_deg: [-90, 0, 90]}\n"
+                         "  intrinsics: {width: 224, height: 200, fx: 140, fy: 135, cx: 110.5, "
+                         "cy: 96}");
   ASSERT_TRUE(contains(p, "fx: 140"));
   std::ofstream(dir / "cams.yaml") << p;
   const std::string scenario = std::string(PPSBED_SOURCE_DIR) + "/scenarios/static_reach.yaml";
-  const auto r = runPpsbed({"render", scenario, "--at", "0.5", "--out", (dir / "f").string(),
-                            "--set", "robot.profile=" + (dir / "cams.yaml").string()});
+  auto withRobot = [&](std::vector<std::string> a) {
+    for (const std::string& s :
+         {"robot.profile=" + (dir / "cams.yaml").string(),
+          "robot.urdf=" + (dir / "pkgs" / "iCub" / "robots" / "model.urdf").string(),
+          "robot.package_path=" + (dir / "pkgs").string()}) {
+      a.push_back("--set");
+      a.push_back(s);
+    }
+    return a;
+  };
+  const auto r =
+      runPpsbed(withRobot({"render", scenario, "--at", "0.5", "--out", (dir / "f").string()}));
   ASSERT_EQ(r.code, 0) << r.output;
   const cv::Mat left = cv::imread((dir / "f" / "left.png").string());
   EXPECT_EQ(left.cols, 224);
@@ -176,7 +191,7 @@ TEST(RenderRun, TheProfilesCamerasAndIntrinsicsRenderAndTriangulate) {
   X_WC.linear().col(0) = Eigen::Vector3d(0, 1, 0);
   X_WC.linear().col(1) = Eigen::Vector3d(0, 0, -1);
   X_WC.linear().col(2) = Eigen::Vector3d(-1, 0, 0);
-  X_WC.translation() = Eigen::Vector3d(-0.1, -0.035, 1.45);
+  X_WC.translation() = Eigen::Vector3d(-0.1, -0.035, 1.2);
   const Eigen::Isometry3d X_RW(Eigen::Translation3d(0, 0, -1.25));  // static_reach's root
   const auto j = nlohmann::json::parse(readFile(dir / "f" / "keypoints.json"));
   int n = 0;
@@ -186,21 +201,24 @@ TEST(RenderRun, TheProfilesCamerasAndIntrinsicsRenderAndTriangulate) {
                               k["p_R"][2].get<double>());
     const Eigen::Vector3d p_C = X_WC.inverse() * (X_RW.inverse() * p_R);
     const Eigen::Vector2d uv(140 * p_C.x() / p_C.z() + 110.5, 135 * p_C.y() / p_C.z() + 96);
-    EXPECT_LT((uv - Eigen::Vector2d(k["left"]["uv"][0].get<double>(),
-                                    k["left"]["uv"][1].get<double>()))
-                  .norm(),
-              1e-6)
+    EXPECT_LT(
+        (uv - Eigen::Vector2d(k["left"]["uv"][0].get<double>(), k["left"]["uv"][1].get<double>()))
+            .norm(),
+        1e-6)
         << name;
     ++n;
   }
   EXPECT_GE(n, 5);
-  std::vector<std::string> args = {"run", scenario, "--quiet", "--out", (dir / "run").string(),
-                                   "--set", "robot.profile=" + (dir / "cams.yaml").string(),
-                                   "--set", "perception.keypoints=oracle2d", "--set",
-                                   "duration_s=1"};
+  const auto args = withRobot({"run", scenario, "--quiet", "--out", (dir / "run").string(), "--set",
+                               "perception.keypoints=oracle2d", "--set", "duration_s=1"});
   const auto run = runPpsbed(args);
   ASSERT_EQ(run.code, 0) << run.output;
   const auto s = nlohmann::json::parse(readFile(dir / "run" / "summary.json"));
-  EXPECT_GT(s["perception_error_m"]["all"]["samples"].get<int>(), 50) << s["perception_error_m"];
-  EXPECT_LT(s["perception_error_m"]["all"]["median"].get<double>(), 0.03) << s["perception_error_m"];
+  // Against the rig's anatomy (joint centres, the nose): the head and the elbows within 3 cm
+  // — the rendered disparity gives the true depth only through the rendering's focal length
+  // and baseline (the shoulder and hip sites sit 6–10 cm off the joint centres, as always).
+  for (const char* k : {"head", "l_elbow", "r_elbow"}) {
+    EXPECT_GT(s["perception_error_m"][k]["frames"].get<int>(), 15) << k;
+    EXPECT_LT(s["perception_error_m"][k]["median"].get<double>(), 0.03) << k;
+  }
 }

@@ -57,12 +57,10 @@ void printCurve(const Options& o) {
 void printLayout(const Options& o) {
   namespace sc = ppsbed::scenarios;
   const pps::TaxelLayout l =
-      o.scenario.empty()
-          ? pps::loadTaxelLayout(o.models_dir + "/taxels.csv")
-          : [&] {
-              const sc::Scenario s = sc::loadScenario(o.scenario, o.sets);
-              return sc::runPpsModel(s, sc::loadRobot(s)).layout;
-            }();
+      o.scenario.empty() ? pps::loadTaxelLayout(o.models_dir + "/taxels.csv") : [&] {
+        const sc::Scenario s = sc::loadScenario(o.scenario, o.sets);
+        return sc::runPpsModel(s, sc::loadRobot(s)).layout;
+      }();
   std::printf("# %d taxels from %s\n", l.size(), l.source.c_str());
   std::printf("part,frame,id,x,y,z,nx,ny,nz\n");
   for (int s = 0; s < ppsbed::core::kNumSkinParts; ++s)

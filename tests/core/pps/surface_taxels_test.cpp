@@ -116,7 +116,8 @@ TEST(SurfaceTaxels, CappedAtMaxAndTheSameOnEveryCall) {
   pps::SpreadRequest r;
   r.density_per_m2 = 1e5;
   r.max_taxels = 30;
-  const auto a = pps::spreadTaxels(box(false, false), r), b = pps::spreadTaxels(box(false, false), r);
+  const auto a = pps::spreadTaxels(box(false, false), r),
+             b = pps::spreadTaxels(box(false, false), r);
   ASSERT_EQ(a.size(), 30u);
   ASSERT_EQ(b.size(), a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {

@@ -24,30 +24,34 @@ Eigen::Isometry3d someOrigin() {
   return X;
 }
 
-// The triangles of an OBJ file ("v x y z" and "f a/.. b/.. c/.." lines), scaled, in L.
-std::vector<std::array<Eigen::Vector3d, 3>> objTriangles(const std::string& path,
-                                                         const Eigen::Vector3d& scale,
-                                                         const Eigen::Isometry3d& X_LG) {
+// The triangles of an OBJ file ("v x y z", "vn x y z" and "f a//n b//n c//n" lines), scaled,
+// in L, each with the sum of its corners' normals (the file's outward side).
+struct ObjTriangle {
+  std::array<Eigen::Vector3d, 3> p;
+  Eigen::Vector3d n_file;
+};
+std::vector<ObjTriangle> objTriangles(const std::string& path, const Eigen::Vector3d& scale,
+                                      const Eigen::Isometry3d& X_LG) {
   std::ifstream in(path);
-  std::vector<Eigen::Vector3d> v;
-  std::vector<std::array<Eigen::Vector3d, 3>> out;
+  std::vector<Eigen::Vector3d> v, vn;
+  std::vector<ObjTriangle> out;
   for (std::string line; std::getline(in, line);) {
     std::istringstream s(line);
     std::string tag;
     s >> tag;
-    if (tag == "v") {
-      Eigen::Vector3d p;
-      s >> p.x() >> p.y() >> p.z();
-      v.push_back(X_LG * p.cwiseProduct(scale));
-    } else if (tag == "f") {
-      std::array<Eigen::Vector3d, 3> t;
-      for (auto& c : t) {
-        std::string w;
-        s >> w;
-        c = v[std::stoul(w.substr(0, w.find('/'))) - 1];
-      }
-      out.push_back(t);
+    Eigen::Vector3d a;
+    if (tag == "v" && s >> a.x() >> a.y() >> a.z()) v.push_back(X_LG * a.cwiseProduct(scale));
+    if (tag == "vn" && s >> a.x() >> a.y() >> a.z())
+      vn.push_back(X_LG.linear() * a.cwiseQuotient(scale));  // normals take the inverse scale
+    if (tag != "f") continue;
+    ObjTriangle t{{}, Eigen::Vector3d::Zero()};
+    for (auto& c : t.p) {
+      std::string w;
+      s >> w;
+      c = v[std::stoul(w.substr(0, w.find('/'))) - 1];
+      t.n_file += vn[std::stoul(w.substr(w.rfind('/') + 1)) - 1];
     }
+    out.push_back(t);
   }
   return out;
 }
@@ -79,16 +83,18 @@ TEST(LinkSurface, ACylinderIsFacetsOnItsRadiusFacingOut) {
     const Eigen::Vector3d p = g.X_LG.inverse() * s.vertices[i];
     EXPECT_LE(std::abs(p.z()), 0.06 + 1e-12);
     const bool cap = std::abs(std::abs(p.z()) - 0.06) < 1e-12;
-    if (!cap) EXPECT_NEAR(p.head<2>().norm(), 0.03, 1e-12);
+    if (!cap) {
+      EXPECT_NEAR(p.head<2>().norm(), 0.03, 1e-12);
+    }
   }
   for (std::size_t t = 0; t < s.indices.size(); t += 3) {  // each facet faces away from the axis
-    const Eigen::Vector3d c = g.X_LG.inverse() *
-                              ((s.vertices[s.indices[t]] + s.vertices[s.indices[t + 1]] +
-                                s.vertices[s.indices[t + 2]]) /
-                               3.0);
+    const Eigen::Vector3d c =
+        g.X_LG.inverse() *
+        ((s.vertices[s.indices[t]] + s.vertices[s.indices[t + 1]] + s.vertices[s.indices[t + 2]]) /
+         3.0);
     const Eigen::Vector3d n = g.X_LG.linear().transpose() * s.normals[s.indices[t]];
-    const Eigen::Vector3d out = std::abs(n.z()) > 0.5 ? Eigen::Vector3d(0, 0, c.z())
-                                                      : Eigen::Vector3d(c.x(), c.y(), 0);
+    const Eigen::Vector3d out =
+        std::abs(n.z()) > 0.5 ? Eigen::Vector3d(0, 0, c.z()) : Eigen::Vector3d(c.x(), c.y(), 0);
     EXPECT_GT(n.dot(out), 0.0);
   }
   EXPECT_TRUE(linkSurface(link, true).vertices.empty());  // no <visual>
@@ -104,8 +110,6 @@ TEST(LinkSurface, TaxelsSpreadOnAMeshLieOnItsTrianglesAndFaceOut) {
   link.visuals.push_back(g);
   const auto triangles = objTriangles(g.mesh_path, g.mesh_scale, g.X_LG);
   ASSERT_GE(triangles.size(), 12u);
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the hand's mesh is convex
-  for (const auto& t : triangles) centre += (t[0] + t[1] + t[2]) / (3.0 * triangles.size());
   core::pps::SpreadRequest r;
   r.density_per_m2 = 3000;
   const auto taxels = core::pps::spreadTaxels(linkSurface(link, true), r);
@@ -113,12 +117,12 @@ TEST(LinkSurface, TaxelsSpreadOnAMeshLieOnItsTrianglesAndFaceOut) {
   for (const auto& t : taxels) {
     int on = -1;
     for (std::size_t k = 0; k < triangles.size() && on < 0; ++k)
-      if (onTriangle(t.p_LT, triangles[k], 1e-12)) on = static_cast<int>(k);
-    ASSERT_GE(on, 0) << t.p_LT.transpose();
+      if (onTriangle(t.p_LT, triangles[k].p, 1e-7)) on = static_cast<int>(k);
+    ASSERT_GE(on, 0) << t.p_LT.transpose();  // 0.1 µm: assimp reads the file in float
     const auto& tri = triangles[static_cast<std::size_t>(on)];
-    const Eigen::Vector3d n = (tri[1] - tri[0]).cross(tri[2] - tri[0]).normalized();
-    EXPECT_GT(std::abs(t.n_L.dot(n)), 1.0 - 1e-9);
-    EXPECT_GT(t.n_L.dot(t.p_LT - centre), 0.0) << t.p_LT.transpose();
+    const Eigen::Vector3d n = (tri.p[1] - tri.p[0]).cross(tri.p[2] - tri.p[0]).normalized();
+    EXPECT_GT(std::abs(t.n_L.dot(n)), 1.0 - 1e-6);
+    EXPECT_GT(t.n_L.dot(tri.n_file), 0.0) << t.p_LT.transpose();  // the file's outward side
   }
 }
 
