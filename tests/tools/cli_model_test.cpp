@@ -125,11 +125,7 @@ TEST(ModelCliBadInput, AProfileThatDoesNotFitListsEveryProblemByName) {
 // iCub profile names what it lacks.
 TEST(ModelCli, TheIcubModelsProfileFitsTheIcubModelsNaming) {
   const fs::path dir = freshDir("model_icub_models");
-  const auto gen = runProgram({"/usr/bin/python3",
-                               std::string(PPSBED_SOURCE_DIR) + "/tools/gen_icub_models_naming.py",
-                               dir.string()});
-  ASSERT_EQ(gen.code, 0) << gen.output;
-  const std::string urdf = (dir / "iCub" / "robots" / "model.urdf").string();
+  const std::string urdf = writeIcubModelsPackage(dir);
   EXPECT_TRUE(contains(readFile(urdf), "package://iCub/meshes/chest.obj"));
   const auto ok = runPpsbed(
       {"model", "check", urdf, "--package-path", dir.string(), "--profile", "icub_models"});
@@ -151,11 +147,7 @@ TEST(ModelCli, TheIcubModelsProfileFitsTheIcubModelsNaming) {
 // appended in another order, which may reorder floating-point sums in the physics).
 TEST(ModelCli, StaticReachFromTheIcubModelsNamingGivesTheSameClearances) {
   const fs::path dir = freshDir("run_icub_models");
-  const auto gen = runProgram({"/usr/bin/python3",
-                               std::string(PPSBED_SOURCE_DIR) + "/tools/gen_icub_models_naming.py",
-                               (dir / "pkgs").string()});
-  ASSERT_EQ(gen.code, 0) << gen.output;
-  const std::string urdf = (dir / "pkgs" / "iCub" / "robots" / "model.urdf").string();
+  const std::string urdf = writeIcubModelsPackage(dir / "pkgs");
   auto args = [&](const std::string& out) {
     std::vector<std::string> a{"run", staticReach(), "--quiet", "--out", (dir / out).string()};
     const auto s = shortOracle(8.0);

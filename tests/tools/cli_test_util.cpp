@@ -47,6 +47,14 @@ std::vector<std::string> shortOracle(double duration_s) {
   return {"--set", "perception.keypoints=oracle", "--set", "duration_s=" + d.str()};
 }
 
+std::string writeIcubModelsPackage(const fs::path& dir) {
+  const auto gen = runProgram({"/usr/bin/python3",
+                               std::string(PPSBED_SOURCE_DIR) + "/tools/gen_icub_models_naming.py",
+                               dir.string()});
+  EXPECT_EQ(gen.code, 0) << gen.output;
+  return (dir / "iCub" / "robots" / "model.urdf").string();
+}
+
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;

@@ -27,6 +27,9 @@ std::string staticReach();
 std::vector<std::string> shortOracle(double duration_s);
 
 std::string readFile(const std::filesystem::path& p);
+// tools/gen_icub_models_naming.py DIR: the repository's iCub as the icub-models package
+// DIR/iCub; returns its URDF (a test failure if the tool failed).
+std::string writeIcubModelsPackage(const std::filesystem::path& dir);
 // Rows of an SQLite query, each row's columns joined by '|' (NULL as "NULL").
 std::vector<std::string> sqlRows(const std::filesystem::path& db, const std::string& sql);
 bool contains(const std::string& s, const std::string& part);

@@ -155,10 +155,7 @@ TEST(RenderRun, BadRunFolderOrTime) {
 TEST(RenderRun, TheProfilesCamerasAndIntrinsicsRenderAndTriangulate) {
   const fs::path dir = freshDir("render_profile_cameras");
   // On the icub-models package, which has no eye camera links for the frames to clash with.
-  const auto gen = runProgram({"/usr/bin/python3",
-                               std::string(PPSBED_SOURCE_DIR) + "/tools/gen_icub_models_naming.py",
-                               (dir / "pkgs").string()});
-  ASSERT_EQ(gen.code, 0) << gen.output;
+  const std::string urdf = writeIcubModelsPackage(dir / "pkgs");
   std::string p = readFile(std::string(PPSBED_SOURCE_DIR) + "/models/robots/icub_models.yaml");
   p = std::regex_replace(p,
                          std::regex("left: \\{link: l_eye, rpy_deg: \\[90, 0, 0\\]\\}\n  right: "
@@ -173,8 +170,7 @@ TEST(RenderRun, TheProfilesCamerasAndIntrinsicsRenderAndTriangulate) {
   const std::string scenario = std::string(PPSBED_SOURCE_DIR) + "/scenarios/static_reach.yaml";
   auto withRobot = [&](std::vector<std::string> a) {
     for (const std::string& s :
-         {"robot.profile=" + (dir / "cams.yaml").string(),
-          "robot.urdf=" + (dir / "pkgs" / "iCub" / "robots" / "model.urdf").string(),
+         {"robot.profile=" + (dir / "cams.yaml").string(), "robot.urdf=" + urdf,
           "robot.package_path=" + (dir / "pkgs").string()}) {
       a.push_back("--set");
       a.push_back(s);
