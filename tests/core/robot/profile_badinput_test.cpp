@@ -54,6 +54,18 @@ TEST(RobotProfileBadInput, LimitsByUnknownRoleOrBackwards) {
       << e;
 }
 
+// Limits are by role for both arms; a URDF joint of an arm chain is named with its role.
+TEST(RobotProfileBadInput, LimitsByUrdfJointNameNameTheRole) {
+  const std::string e = errorOf(
+      std::string("name: t\narms: {left: {joints: [tp, tr, ty, sp, sr, sy, my_elbow, wp, wq, "
+                  "wy]}}\ncontroller: {limits_deg: {my_elbow: [10, 90]}}\n") +
+      kSkin);
+  EXPECT_NE(e.find("key 'controller.limits_deg.my_elbow': expected a joint role (both arms), got "
+                   "the URDF joint 'my_elbow' (did you mean 'elbow'?)"),
+            std::string::npos)
+      << e;
+}
+
 TEST(RobotProfileBadInput, TaxelsComeFromOneSource) {
   const std::string e = errorOf(
       "name: t\nskin: {l_forearm: {link: a, taxels: t.csv, generate: {density_per_m2: 100}}, "
