@@ -15,14 +15,6 @@
 #include <fstream>
 #include <string>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define PPSBED_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define PPSBED_ASAN 1
-#endif
-#endif
-
 namespace ppsbed::sim::import {
 namespace {
 
@@ -30,15 +22,12 @@ namespace {
 // (RLIMIT_AS counts the mappings fork() copied). AddressSanitizer reserves terabytes of
 // shadow memory, so there the limit is left alone (the fuzzer's -rss_limit_mb bounds it).
 void limitMemory(std::uintmax_t extra) {
-#ifndef PPSBED_ASAN
+  if (!kChildMemoryLimited) return;
   std::uintmax_t pages = 0;
   std::ifstream("/proc/self/statm") >> pages;
   const std::uintmax_t now = pages * static_cast<std::uintmax_t>(sysconf(_SC_PAGESIZE));
   const rlimit r{static_cast<rlim_t>(now + extra), static_cast<rlim_t>(now + extra)};
   setrlimit(RLIMIT_AS, &r);
-#else
-  (void)extra;
-#endif
 }
 
 [[noreturn]] void childRead(int out, pid_t parent, const std::string& path, unsigned flags,

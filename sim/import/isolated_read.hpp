@@ -9,7 +9,23 @@
 #include <cstdint>
 #include <string>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define PPSBED_ISOLATED_READ_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PPSBED_ISOLATED_READ_ASAN 1
+#endif
+#endif
+
 namespace ppsbed::sim::import {
+
+// Whether the child's address space is limited (ProbeLimits::memory_bytes): not under
+// AddressSanitizer, which reserves terabytes of shadow memory.
+#ifdef PPSBED_ISOLATED_READ_ASAN
+inline constexpr bool kChildMemoryLimited = false;
+#else
+inline constexpr bool kChildMemoryLimited = true;
+#endif
 
 struct ProbeLimits {
   std::chrono::milliseconds time{std::chrono::seconds(120)};

@@ -78,9 +78,7 @@ TEST(IsolatedRead, AReadThatNeverEndsIsStoppedAtTheLimit) {
 // assimp took 8.5 GB in 20 s on it. In the child, limited to 256 MiB beyond the process's
 // size, it fails at once. (AddressSanitizer reserves terabytes: no address-space limit there.)
 TEST(IsolatedRead, AReaderThatAsksForTooMuchMemoryIsStopped) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "no address-space limit under AddressSanitizer";
-#endif
+  if (!imp::kChildMemoryLimited) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
   const std::string off = "OFF\n353535235358 6 0\n-0.5 -0.5 0.5\n0.5 -0.5 0.5\n";
   const auto t0 = std::chrono::steady_clock::now();
   const imp::ProbeResult r =
