@@ -5,7 +5,7 @@ if(NOT PPSBED_GIT_REVISION)
   set(PPSBED_GIT_REVISION unknown)
 endif()
 ppsbed_add_module(scenarios
-  SOURCES scenario.cpp anatomical_truth.cpp perception_profile.cpp runner.cpp robot_frames.cpp run_setup.cpp run_stages.cpp run_summary.cpp oracle_perception.cpp video_frame.cpp frame_perception.cpp serial_worker.cpp bookkeeping.cpp run_log.cpp episodes.cpp atomic_file.cpp safety.cpp power_force.cpp stop_request.cpp run_status.cpp
+  SOURCES scenario.cpp anatomical_truth.cpp perception_profile.cpp runner.cpp robot_frames.cpp run_setup.cpp run_stages.cpp run_summary.cpp oracle_perception.cpp video_frame.cpp frame_perception.cpp perception_log.cpp serial_worker.cpp bookkeeping.cpp run_log.cpp episodes.cpp atomic_file.cpp safety.cpp power_force.cpp stop_request.cpp run_status.cpp
   DEPS ppsbed::control ppsbed::robot ppsbed::pps ppsbed::keypoints ppsbed::stereo ppsbed::human ppsbed::clearance
        ppsbed::render ppsbed::world fmt::fmt nlohmann_json::nlohmann_json
   TESTS scenario_badinput_test.cpp safety_test.cpp power_force_test.cpp video_frame_test.cpp run_log_test.cpp robot_frames_test.cpp runner_test.cpp acceptance_test.cpp run_stages_test.cpp oracle_perception_test.cpp

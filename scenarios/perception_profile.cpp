@@ -12,6 +12,7 @@ void applyPerceptionProfile(const std::string& profile, PerceptionConfig& c) {
   c.stereo.skeleton.limbs.enabled = true;
   c.stereo.skeleton.sampling = core::stereo::WindowSampling::kMean;
   c.stereo.skeleton.hand_slide = 0.0;
+  c.stereo.skeleton.surface_to_centre = false;
 }
 
 PerceptionConfig perceptionConfig(const Scenario& s) {

@@ -25,7 +25,8 @@ void prepareFolder(const RunOptions& o) {
       throw core::InputError(o.out_dir +
                              ": output folder exists (use --force to replace its files)");
     for (const char* f :
-         {"timeseries.csv", "events.csv", "summary.json", "config.yaml", "timing.csv", "video.mp4"})
+         {"timeseries.csv", "events.csv", "summary.json", "config.yaml", "timing.csv", "video.mp4",
+          "perception.csv"})
       fs::remove(fs::path(o.out_dir) / f);
   }
   fs::create_directories(o.out_dir);
@@ -140,6 +141,7 @@ void setupOutputs(const Scenario& sc, RunModel& m, RunState& s) {
   }
   s.timing = std::make_unique<AtomicFile>(dir + "/timing.csv");
   s.timing->write("t,control_solve_s,frame_render_s,frame_keypoints_s,frame_stereo_s\n");
+  if (s.perception) s.perception_log = std::make_unique<PerceptionLog>(dir + "/perception.csv");
   s.bookkeeping = std::make_unique<Bookkeeping>(
       *s.probe, *s.log, *s.timing, s.controller->chain().joint_names, sc.safety,
       static_cast<int>(m.robot.links.size()), sc.parallel, s.times.clearance, s.times.log_worker);

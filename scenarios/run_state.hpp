@@ -27,6 +27,7 @@
 #include "scenarios/atomic_file.hpp"
 #include "scenarios/bookkeeping.hpp"
 #include "scenarios/frame_perception.hpp"
+#include "scenarios/perception_log.hpp"
 #include "scenarios/run_log.hpp"
 #include "scenarios/runner.hpp"
 #include "scenarios/scenario.hpp"
@@ -134,6 +135,7 @@ struct RunState {
   std::string video_partial;
   cv::Mat video_frame;
   std::unique_ptr<AtomicFile> timing;
+  std::unique_ptr<PerceptionLog> perception_log;  // camera perception only
   std::unique_ptr<Bookkeeping> bookkeeping;  // last: its worker uses the log and the probe
   std::optional<Eigen::Vector3d> last_hand_p, last_forearm_p;
   core::Skeleton3D no_skeleton;

@@ -78,6 +78,7 @@ RunResult finishRun(const RunModel& m, RunState& s) {
 
   nlohmann::ordered_json statistics = s.log->finish(sc.duration_s);
   s.timing->commit();
+  if (s.perception_log) s.perception_log->commit();
   if (s.writer) {
     s.writer->release();
     fs::rename(s.video_partial, dir + "/video.mp4");

@@ -44,6 +44,15 @@ Eigen::Vector3d windowPoint(Eigen::Vector3d* p, int n, const Skeleton3DParams& p
 
 }  // namespace
 
+const std::array<double, kNumKeypoints> kSurfaceDepth = {
+    0.0,                    // head (nose)
+    0.038, 0.038,           // shoulders: r 4.9 cm
+    0.032, 0.032,           // elbows: r 4.1 cm
+    0.030, 0.030,           // hands
+    0.072, 0.072,           // hips: r 9.2 cm
+    0.047, 0.047,           // knees: r 6.0 cm
+    0.029, 0.029};          // ankles: r 3.7 cm
+
 void checkSkeleton3DParams(const Skeleton3DParams& p) {
   std::ostringstream msg;
   if (p.window < 1 || p.window % 2 == 0 || p.window > kMaxWindow)
@@ -150,7 +159,9 @@ void measureSkeleton(const Rectifier& rectifier, const cv::Mat& disparity,
     }
     info.valid_samples[k] = n;
     if (n < params.min_valid_samples) continue;
-    raw.points[k].p_R = rectifier.X_RClRect() * windowPoint(samples.data(), n, params);
+    Eigen::Vector3d p_Cl = windowPoint(samples.data(), n, params);
+    if (params.surface_to_centre) p_Cl += kSurfaceDepth[k] * p_Cl.normalized();
+    raw.points[k].p_R = rectifier.X_RClRect() * p_Cl;
     raw.points[k].valid = true;
     ++info.measured;
   }

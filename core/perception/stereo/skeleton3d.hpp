@@ -47,6 +47,10 @@ struct Skeleton3DParams {
   // puts the hand one segment out, on the fingertips at the image border, which the right
   // eye does not see.
   double hand_slide = 0.6;
+  // Stereo sees a limb's surface; its keypoint (a joint centre, the hand's centre) lies
+  // behind it. On: each measurement moves away from the eye along its ray by the keypoint's
+  // kSurfaceDepth (skeleton3d.cpp). Off: the surface point itself (the paper's).
+  bool surface_to_centre = true;
   double max_depth_m = 5.0;     // valid depth is (0, max_depth_m] along +z of Cl'
   double min_confidence = 0.5;  // 2D keypoints below are dropped
   int min_valid_samples = 1;    // of the window's samples
@@ -58,6 +62,13 @@ struct Skeleton3DParams {
   std::array<bool, kNumKeypoints> obstacle_part{};  // which keypoints become obstacles
   Skeleton3DParams() { obstacle_part.fill(true); }
 };
+
+// How far behind the visible surface each keypoint lies (m): (π/4)·r for a limb of radius
+// r — the mean depth of a cylinder's visible half over the window — with r = C / 2π from
+// adult circumferences (upper arm 31 cm, elbow 26 cm, thigh 58 cm, knee 38 cm, ankle 23 cm;
+// ANSUR II medians, rounded); the hand 3 cm (half its breadth, ≈ 8.5 cm, seen edge-on,
+// and half its thickness, ≈ 3 cm, seen flat, averaged); the nose is a surface point.
+extern const std::array<double, kNumKeypoints> kSurfaceDepth;
 
 // Whether measureSkeleton uses a 2D keypoint: valid, confident enough and finite.
 inline bool usableKeypoint(const Keypoint2D& k, const Skeleton3DParams& p) {

@@ -106,6 +106,10 @@ cfg::NodePtr stereoSchema() {
                                       {"mean", "front", "median"})},
              {"band_m",
               cfg::Double(k.band_m, "depth band of front and median sampling (m)", 0.001, 1.0)},
+             {"surface_to_centre",
+              cfg::Bool(k.surface_to_centre,
+                        "move each measured surface point back along its ray to the joint "
+                        "centre (limb radii, skeleton3d.hpp)")},
              {"max_depth_m", cfg::Double(k.max_depth_m, "farthest valid depth (m)", 0.01)},
              {"min_confidence",
               cfg::Double(k.min_confidence, "2D keypoints below are dropped", 0.0, 1.0)},
@@ -256,6 +260,7 @@ StereoParams stereoParamsFromNode(const YAML::Node& n, const std::string& file,
                                       : WindowSampling::kMean;
   q.band_m = k["band_m"].as<double>();
   q.hand_slide = k["hand_slide"].as<double>();
+  q.surface_to_centre = k["surface_to_centre"].as<bool>();
   q.max_depth_m = k["max_depth_m"].as<double>();
   q.min_confidence = k["min_confidence"].as<double>();
   q.min_valid_samples = k["min_valid_samples"].as<int>();

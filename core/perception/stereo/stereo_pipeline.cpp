@@ -80,6 +80,9 @@ FrameReport StereoPipeline::finish(const Keypoints2D& keypoints, Skeleton3D& ske
   updateRegion(kp);
   measureSkeleton(rectifier_, disparity_, kp, params_.skeleton, raw_, report.measure);
   for (int k = 0; k < kNumKeypoints; ++k) kp.points[k].uv_px = report.measure.uv_px[k];
+  report.measured = raw_;
+  for (int k = 0; k < kNumKeypoints; ++k)
+    if (raw_.points[k].valid) report.self_m[k] = self_.distance(raw_.points[k].p_R);
   gate_.apply(kp, rectifier_, disparity_, raw_, report.plausibility, &self_);
   std::array<bool, kNumKeypoints> corrected;
   report.limbs_corrected = applyLimbConstraints(raw_.points, params_.skeleton.limbs, corrected);

@@ -15,6 +15,7 @@
 // (kNoKeypoints) or degenerate eye poses (kDegenerateEyes) no disparity is computed and the
 // skeleton filter only holds its last positions (for hold_time_s); kNo3D means keypoints came
 // but none got a 3D position. Obstacles always come from the filtered skeleton.
+#include <limits>
 #include <memory>
 
 #include "core/perception/stereo/disparity.hpp"
@@ -47,9 +48,14 @@ struct FrameReport {
   FrameStatus status = FrameStatus::kOk;
   bool rectification_recomputed = false;
   MeasureInfo measure;  // this frame's raw measurement
+  // For logs: skeleton3D's measurement before the plausibility stage (valid = measured) and
+  // each measured keypoint's signed distance to the robot's own body (+inf otherwise).
+  Skeleton3D measured;
+  std::array<double, kNumKeypoints> self_m;
   int limbs_corrected = 0;
   PlausibilityCounts plausibility;  // keypoints the plausibility stage dropped this frame
   std::array<KeypointStatus, kNumKeypoints> keypoint_status{};
+  FrameReport() { self_m.fill(std::numeric_limits<double>::infinity()); }
 };
 
 class StereoPipeline {
