@@ -351,6 +351,33 @@ void PlausibilityGate::learn(const Skeleton3D& accepted) {
   }
 }
 
+// Depth against the body's (plausibility.hpp: background, occluded).
+void PlausibilityGate::checkDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
+                                  std::array<int, kNumKeypoints>& reason) const {
+  // The body's depth: the median of the trunk points (robust to one or two wrong ones).
+  std::array<double, kTrunk.size()> trunk_z{};
+  int n = 0;
+  for (Keypoint k : kTrunk)
+    if (raw.points[idx(k)].valid && reason[idx(k)] == kNone) trunk_z[n++] = z[idx(k)];
+  if (n > 0) {
+    const double body_z = median(trunk_z, n);
+    for (int k = 0; k < kNumKeypoints; ++k)
+      if (raw.points[k].valid && reason[k] == kNone && z[k] > body_z + params_.background_m)
+        reason[k] = static_cast<int>(Implausible::kBackground);
+  }
+  // An occluded shoulder or hip, against the body's depth without it: with the hips out of
+  // view the median of three is the shoulder itself or a head leaning in.
+  for (Keypoint k : {K::kLeftShoulder, K::kRightShoulder, K::kLeftHip, K::kRightHip}) {
+    if (!raw.points[idx(k)].valid || reason[idx(k)] != kNone) continue;
+    int m_others = 0;
+    for (Keypoint o : kTrunk)
+      if (o != k && raw.points[idx(o)].valid && reason[idx(o)] == kNone)
+        trunk_z[m_others++] = z[idx(o)];
+    if (m_others > 0 && z[idx(k)] < median(trunk_z, m_others) - params_.occluder_m)
+      reason[idx(k)] = static_cast<int>(Implausible::kOccluded);
+  }
+}
+
 void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rectifier,
                              const cv::Mat& disparity, Skeleton3D& raw, PlausibilityCounts& counts,
                              const SelfModel* self) {
@@ -379,21 +406,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
     else if (self && self->distance(raw.points[k].p_R) <= params_.self_margin_m)
       reason[k] = static_cast<int>(Implausible::kSelf);
   }
-  // The body's depth: the median of the trunk points (robust to one or two wrong ones).
-  std::array<double, kTrunk.size()> trunk_z{};
-  int n = 0;
-  for (Keypoint k : kTrunk)
-    if (raw.points[idx(k)].valid && reason[idx(k)] == kNone) trunk_z[n++] = z[idx(k)];
-  if (n > 0) {
-    const double body_z = median(trunk_z, n);
-    for (int k = 0; k < kNumKeypoints; ++k)
-      if (raw.points[k].valid && reason[k] == kNone && z[k] > body_z + params_.background_m)
-        reason[k] = static_cast<int>(Implausible::kBackground);
-    for (Keypoint k : {K::kLeftShoulder, K::kRightShoulder, K::kLeftHip, K::kRightHip})
-      if (raw.points[idx(k)].valid && reason[idx(k)] == kNone &&
-          z[idx(k)] < body_z - params_.occluder_m)
-        reason[idx(k)] = static_cast<int>(Implausible::kOccluded);
-  }
+  checkDepth(raw, z, reason);
   std::array<bool, kNumKeypoints> anchored{}, weak;
   checkTrunk(raw, reason, anchored);
   std::array<double, kNumKeypoints> hold;

@@ -163,6 +163,8 @@ class PlausibilityGate {
               double* deviation = nullptr) const;
   bool reachOk(std::initializer_list<Limb> limbs, const Eigen::Vector3d& a,
                const Eigen::Vector3d& c) const;
+  void checkDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
+                  std::array<int, kNumKeypoints>& reason) const;
   void checkTrunk(Skeleton3D& raw, std::array<int, kNumKeypoints>& reason,
                   std::array<bool, kNumKeypoints>& anchored) const;
   // weak: held by no parent; hold: the parent limb's deviation (|L − learned| / tolerance),
