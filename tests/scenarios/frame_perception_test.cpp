@@ -83,11 +83,18 @@ FrameJob jobOf(const core::StereoFrame& f) {
   return job;
 }
 
+// The scene's truths are the surfaces under the keypoints: measured as they are.
+core::stereo::StereoParams surfaceParams() {
+  core::stereo::StereoParams p;
+  p.skeleton.surface_to_centre = false;
+  return p;
+}
+
 std::vector<FrameResult> runAll(const Frames& fr, bool parallel, std::thread::id* net_thread) {
   ProjectingEstimator est;
   est.points = fr.points;
   est.X_RCl = fr.X_RCl;
-  core::stereo::StereoPipeline stereo{core::stereo::StereoParams{}};
+  core::stereo::StereoPipeline stereo{surfaceParams()};
   FramePerception perception(est, stereo, parallel);
   std::vector<FrameResult> out;
   for (const auto& f : fr.frames) {
@@ -120,7 +127,7 @@ TEST(FramePerception, ParallelGivesTheBytesOfTheStagesCalledInline) {
   ProjectingEstimator est;
   est.points = fr.points;
   est.X_RCl = fr.X_RCl;
-  core::stereo::StereoPipeline stereo{core::stereo::StereoParams{}};
+  core::stereo::StereoPipeline stereo{surfaceParams()};
   ASSERT_EQ(parallel.size(), fr.frames.size());
   for (std::size_t f = 0; f < fr.frames.size(); ++f) {
     const auto job = jobOf(fr.frames[f]);

@@ -209,6 +209,29 @@ TEST(Plausibility, AShoulderWithTheDepthOfAnArmInFrontOfItIsOccluded) {
       counts.dropped[static_cast<int>(st::Implausible::kOccluded)][I(Keypoint::kRightShoulder)], 1);
 }
 
+// The hips out of view and the head leaning 0.25 m in: of the three trunk points left, the
+// median is the head, and a shoulder with the depth of a hand in front of it (0.45 m nearer
+// than its twin) lies less than occluder_m before it. Against the body's depth without it
+// (head and twin: 1.375 m) it is 0.33 m in front: occluded.
+TEST(Plausibility, AShoulderIsOccludedAgainstTheBodyWithoutItself) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  const double time = learn(gate, rig, 3, counts);
+  auto p = personInCamera();
+  p[I(Keypoint::kHead)] *= 1.25 / p[I(Keypoint::kHead)].z();  // the same pixel, at 1.25 m
+  p[I(Keypoint::kRightShoulder)] *= 0.7;                      // at 1.05 m
+  Frame f = frameOf(rig, p, time);
+  f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
+  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+  EXPECT_FALSE(f.raw.points[I(Keypoint::kRightShoulder)].valid);
+  EXPECT_EQ(
+      counts.dropped[static_cast<int>(st::Implausible::kOccluded)][I(Keypoint::kRightShoulder)], 1);
+  for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder})
+    EXPECT_TRUE(f.raw.points[I(k)].valid) << ppsbed::core::kKeypointNames[I(k)];
+}
+
 TEST(Plausibility, LimbsAreLearnedOnlyWhereTheLeftAndRightTwinsAgree) {
   Rig rig;
   st::PlausibilityParams params;

@@ -88,6 +88,35 @@ TEST(MeasureSkeleton, PlaneAtKnownDepthWithinOnePercent) {
   }
 }
 
+// Stereo sees the surface; a joint centre lies behind it. With surface_to_centre each
+// keypoint moves away from the eye along its ray by its limb's depth (the nose by none),
+// without it the surface point itself stays (the paper's).
+TEST(MeasureSkeleton, SurfacePointsMoveBackAlongTheRayToTheJointCentre) {
+  Rig s;
+  t::Scene scene;
+  scene.planes.push_back({t::inFront(1.0), Eigen::Vector3d(1.0, 0.2, -0.1).normalized()});
+  const cv::Mat disp = analyticDisparity(s.rect, scene);
+  const Eigen::Vector2d uv(170.0, 110.0);
+  const Eigen::Vector3d surface = s.surfaceAt(scene, uv);
+  const Eigen::Vector3d ray = (surface - s.X_RCl.translation()).normalized();
+  for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftHand, Keypoint::kRightShoulder}) {
+    for (bool on : {true, false}) {
+      st::Skeleton3DParams p;
+      p.surface_to_centre = on;
+      Skeleton3D raw;
+      st::MeasureInfo info;
+      st::measureSkeleton(s.rect, disp, oneKeypoint(k, uv), p, raw, info);
+      const int i = static_cast<int>(k);
+      ASSERT_TRUE(raw.points[i].valid);
+      const double behind = on ? st::kSurfaceDepth[i] : 0.0;
+      EXPECT_LT((raw.points[i].p_R - (surface + behind * ray)).norm(), 0.005)
+          << ppsbed::core::kKeypointNames[i] << " " << on;
+    }
+  }
+  EXPECT_EQ(st::kSurfaceDepth[static_cast<int>(Keypoint::kHead)], 0.0);
+  EXPECT_NEAR(st::kSurfaceDepth[static_cast<int>(Keypoint::kLeftHand)], 0.03, 1e-12);
+}
+
 TEST(MeasureSkeleton, BoxFaceAndBackgroundEachGetTheirDepth) {
   Rig s(0.0, 4 * kDeg);
   t::Scene scene;
@@ -101,7 +130,9 @@ TEST(MeasureSkeleton, BoxFaceAndBackgroundEachGetTheirDepth) {
   kp.points[1] = {t::project(s.k, s.X_RCl, wall), 1.0, true};
   Skeleton3D raw;
   st::MeasureInfo info;
-  st::measureSkeleton(s.rect, disp, kp, {}, raw, info);
+  st::Skeleton3DParams p;
+  p.surface_to_centre = false;  // the truths here are the surfaces
+  st::measureSkeleton(s.rect, disp, kp, p, raw, info);
   ASSERT_TRUE(raw.points[0].valid && raw.points[1].valid);
   EXPECT_LT((raw.points[0].p_R - face).norm(), 0.01 * 0.9);
   EXPECT_LT((raw.points[1].p_R - wall).norm(), 0.01 * 2.0);
@@ -131,6 +162,7 @@ TEST(MeasureSkeleton, FrontSamplingKeepsTheNearSurfaceOfAWindowAcrossAnEdge) {
   const auto depth = [&](st::WindowSampling mode) {
     st::Skeleton3DParams p;
     p.sampling = mode;
+    p.surface_to_centre = false;  // the surfaces' depths are compared
     Skeleton3D raw;
     st::MeasureInfo info;
     st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kLeftHand, uv), p, raw, info);
@@ -156,6 +188,7 @@ TEST(MeasureSkeleton, AHandTheRightEyeCannotSeeSlidesTowardsItsElbow) {
   kp.points[static_cast<int>(Keypoint::kLeftElbow)] = {Eigen::Vector2d(160, 120), 1.0, false};
   const double d = s.rect.focalRect() * s.rect.baseline() / 0.3;
   st::Skeleton3DParams p;
+  p.surface_to_centre = false;  // the wall's depth is compared
   Skeleton3D raw;
   st::MeasureInfo info;
   st::measureSkeleton(s.rect, disp, kp, p, raw, info);

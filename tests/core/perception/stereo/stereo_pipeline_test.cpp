@@ -78,6 +78,7 @@ TEST(StereoPipeline, HeadAndHandsAtOneMetreWithinTwoCentimetres) {
   st::StereoParams params;
   params.skeleton.valence[I(Keypoint::kHead)] = 1.0;
   params.skeleton.valence[I(Keypoint::kLeftHand)] = -0.5;
+  params.skeleton.surface_to_centre = false;  // scored against the surfaces
   st::StereoPipeline pipe(params);
   Skeleton3D skel;
   Obstacles obs;
