@@ -13,6 +13,7 @@ void applyPerceptionProfile(const std::string& profile, PerceptionConfig& c) {
   c.stereo.skeleton.sampling = core::stereo::WindowSampling::kMean;
   c.stereo.skeleton.hand_slide = 0.0;
   c.stereo.skeleton.surface_to_centre = false;
+  c.stereo.skeleton.temporal = core::stereo::Skeleton3DParams::Temporal::kMedian;
 }
 
 PerceptionConfig perceptionConfig(const Scenario& s) {

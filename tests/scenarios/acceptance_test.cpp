@@ -246,8 +246,7 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // <= 5 cm at >= 0.5 m from the eye with <= 20 % dropout, <= 10 cm at 0.3-0.5 m. Asserted
 // where they hold; the misses are findings (results/perception/README.md): in static_reach
 // the person is out of the image when the hands are far (the network finds no one), in
-// hand_vs_head the far hands are at the image's border (their dropout, 24-33 %), in circle
-// the hand crosses 0.3-0.5 m in a few frames faster than the 9-frame median follows (12 cm).
+// hand_vs_head the far hands are at the image's border (their dropout, 24-30 %).
 void expectPerceptionTargets(const std::string& scenario, const json& pe) {
   EXPECT_LE(pe["all"]["p99"].get<double>(), 0.25) << pe["all"].dump();
   const auto bin = [&](const char* hand, const char* range) -> const json& {
@@ -260,10 +259,8 @@ void expectPerceptionTargets(const std::string& scenario, const json& pe) {
     }
     if (scenario == "circle") EXPECT_LE(bin(hand, ">=0.5")["dropout"].get<double>(), 0.2) << hand;
   }
-  if (scenario != "circle") {
-    ASSERT_TRUE(pe["l_hand"]["by_range"].contains("0.3-0.5"));
-    EXPECT_LE(bin("l_hand", "0.3-0.5")["median"].get<double>(), 0.10);
-  }
+  ASSERT_TRUE(pe["l_hand"]["by_range"].contains("0.3-0.5"));
+  EXPECT_LE(bin("l_hand", "0.3-0.5")["median"].get<double>(), 0.10);
 }
 
 class AcceptanceBlazePose : public testing::TestWithParam<std::string> {};

@@ -168,7 +168,7 @@ void measureSkeleton(const Rectifier& rectifier, const cv::Mat& disparity,
 }
 
 SkeletonFilter::SkeletonFilter(const Skeleton3DParams& params)
-    : window_(params.median_window), hold_(params.hold_time_s) {
+    : window_(params.median_window), hold_(params.hold_time_s), temporal_(params.temporal) {
   checkSkeleton3DParams(params);
 }
 
@@ -180,6 +180,28 @@ void SkeletonFilter::reset() {
   }
 }
 
+// The track's output at time t from its window (skeleton3d.hpp: Temporal).
+void SkeletonFilter::filterTrack(Track& tr, double t) const {
+  std::array<double, kMaxMedianWindow> buf;
+  std::array<double, kMaxMedianWindow * (kMaxMedianWindow - 1) / 2> slopes;
+  for (int c = 0; c < 3; ++c) {
+    double v = 0.0;
+    if (temporal_ == Skeleton3DParams::Temporal::kTheilSen) {
+      int n = 0;
+      for (int i = 0; i < tr.count; ++i)
+        for (int j = i + 1; j < tr.count; ++j)
+          if (const double dt = tr.times[j] - tr.times[i]; std::abs(dt) > 1e-9)
+            slopes[n++] = (tr.history[j][c] - tr.history[i][c]) / dt;
+      if (n > 0) {
+        std::nth_element(slopes.begin(), slopes.begin() + n / 2, slopes.begin() + n);
+        v = slopes[n / 2];
+      }
+    }
+    for (int i = 0; i < tr.count; ++i) buf[i] = tr.history[i][c] + v * (t - tr.times[i]);
+    tr.output[c] = median(buf, tr.count);
+  }
+}
+
 void SkeletonFilter::update(const Skeleton3D& raw, Skeleton3D& filtered,
                             std::array<KeypointStatus, kNumKeypoints>& status) {
   const double t = raw.t;
@@ -187,19 +209,16 @@ void SkeletonFilter::update(const Skeleton3D& raw, Skeleton3D& filtered,
   started_ = true;
   last_t_ = t;
   filtered.t = t;
-  std::array<double, kMaxMedianWindow> buf;
   for (int k = 0; k < kNumKeypoints; ++k) {
     Track& tr = tracks_[k];
     const Keypoint3D& m = raw.points[k];
     if (m.valid && m.p_R.allFinite()) {
       if (tr.has_output && t - tr.last_measured_t > hold_) tr.count = tr.next = 0;
       tr.history[tr.next] = m.p_R;
+      tr.times[tr.next] = t;
       tr.next = (tr.next + 1) % window_;
       tr.count = std::min(tr.count + 1, window_);
-      for (int c = 0; c < 3; ++c) {
-        for (int i = 0; i < tr.count; ++i) buf[i] = tr.history[i][c];
-        tr.output[c] = median(buf, tr.count);
-      }
+      filterTrack(tr, t);
       tr.has_output = true;
       tr.last_measured_t = t;
       status[k] = KeypointStatus::kMeasured;

@@ -56,6 +56,12 @@ struct Skeleton3DParams {
   int min_valid_samples = 1;    // of the window's samples
   LimbConstraintParams limbs;
   int median_window = 9;  // frames, 1 … kMaxMedianWindow (1 = no filter)
+  // The temporal filter over those frames: kMedian the paper's per-coordinate median (it
+  // lags a moving keypoint by about half the window); kTheilSen the same median of the
+  // samples each moved to the frame's time by the Theil–Sen velocity (the median of the
+  // pairwise slopes), a robust line fit that follows steady motion without lag and
+  // outvotes as many outliers (29 % of the window; Sen 1968, JASA 63:1379).
+  enum class Temporal { kMedian, kTheilSen } temporal = Temporal::kTheilSen;
   double hold_time_s = 0.2;
   double obstacle_radius_m = 0.035;
   std::array<double, kNumKeypoints> valence{};      // θ ∈ [−1, 1] per keypoint, default 0
@@ -117,13 +123,16 @@ class SkeletonFilter {
  private:
   struct Track {
     std::array<Eigen::Vector3d, kMaxMedianWindow> history;
+    std::array<double, kMaxMedianWindow> times{};
     int count = 0, next = 0;
     bool has_output = false;
     double last_measured_t = 0.0;
     Eigen::Vector3d output = Eigen::Vector3d::Zero();
   };
+  void filterTrack(Track& tr, double t) const;
   int window_;
   double hold_;
+  Skeleton3DParams::Temporal temporal_;
   bool started_ = false;
   double last_t_ = 0.0;
   std::array<Track, kNumKeypoints> tracks_;

@@ -122,6 +122,11 @@ cfg::NodePtr stereoSchema() {
                           "a corrected forearm puts the hand this far beyond the wrist (m)")},
              {"median_window", cfg::Int(k.median_window, "temporal median window (frames), 1 = off",
                                         1, kMaxMedianWindow)},
+             {"temporal", cfg::String("theil_sen",
+                                      "the temporal filter: the paper's per-coordinate median, "
+                                      "or that median of the samples moved to the frame's time "
+                                      "by their Theil-Sen velocity (no lag for steady motion)",
+                                      {"median", "theil_sen"})},
              {"hold_time_s",
               cfg::Double(k.hold_time_s, "a lost keypoint is kept this long (s)", 0.0)},
              {"obstacle_radius_m",
@@ -268,6 +273,8 @@ StereoParams stereoParamsFromNode(const YAML::Node& n, const std::string& file,
   q.limbs.hand_beyond_wrist_m = k["hand_beyond_wrist_m"].as<double>();
   q.median_window = k["median_window"].as<int>();
   q.hold_time_s = k["hold_time_s"].as<double>();
+  q.temporal = k["temporal"].as<std::string>() == "median" ? Skeleton3DParams::Temporal::kMedian
+                                                          : Skeleton3DParams::Temporal::kTheilSen;
   q.obstacle_radius_m = k["obstacle_radius_m"].as<double>();
   q.valence.fill(0.0);
   for (const auto& kv : k["valence"]) {

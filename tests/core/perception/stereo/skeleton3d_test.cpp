@@ -254,6 +254,7 @@ Skeleton3D measured(double t, const Eigen::Vector3d& p, int k = 0) {
 
 TEST(SkeletonFilter, MedianRemovesASingleFrameSpike) {
   st::Skeleton3DParams p;  // median window 9
+  p.temporal = st::Skeleton3DParams::Temporal::kMedian;  // the paper's
   st::SkeletonFilter f(p);
   Skeleton3D out;
   std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
@@ -273,6 +274,7 @@ TEST(SkeletonFilter, MedianRemovesASingleFrameSpike) {
 TEST(SkeletonFilter, MedianOfAStepFollowsAfterHalfTheWindow) {
   st::Skeleton3DParams p;
   p.median_window = 5;
+  p.temporal = st::Skeleton3DParams::Temporal::kMedian;  // the paper's
   st::SkeletonFilter f(p);
   Skeleton3D out;
   std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
@@ -282,6 +284,32 @@ TEST(SkeletonFilter, MedianOfAStepFollowsAfterHalfTheWindow) {
   EXPECT_EQ(out.points[0].p_R, Eigen::Vector3d::Zero());  // 2 of 5 new
   f.update(measured(0.21, Eigen::Vector3d(1, 1, 1)), out, status);
   EXPECT_EQ(out.points[0].p_R, Eigen::Vector3d::Ones());  // 3 of 5 new
+}
+
+// A keypoint moving at 0.5 m/s with one frame on the background: the paper's median trails it
+// by half the window (4 frames, 6.7 cm); the Theil-Sen filter follows the line itself (every
+// slope but those with the outlier is the true one) and outvotes the outlier.
+TEST(SkeletonFilter, TheilSenFollowsSteadyMotionWithoutTheMediansLag) {
+  const Eigen::Vector3d p0(-1.0, 0.1, 0.3), v(0.5, -0.1, 0.0);
+  for (auto temporal : {st::Skeleton3DParams::Temporal::kMedian,
+                        st::Skeleton3DParams::Temporal::kTheilSen}) {
+    st::Skeleton3DParams p;  // window 9
+    p.temporal = temporal;
+    st::SkeletonFilter f(p);
+    Skeleton3D out;
+    std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+    for (int i = 0; i < 20; ++i) {
+      const double t = i / 30.0;
+      const Eigen::Vector3d truth = p0 + v * t;
+      f.update(measured(t, i == 14 ? Eigen::Vector3d(-3.0, 0.0, 0.0) : truth), out, status);
+      if (i < 9) continue;
+      const double err = (out.points[0].p_R - truth).norm();
+      if (temporal == st::Skeleton3DParams::Temporal::kTheilSen)
+        EXPECT_LT(err, 1e-9) << i;
+      else if (i < 14 || i > 14 + 8)
+        EXPECT_NEAR(err, 4.0 / 30.0 * v.norm(), 1e-9) << i;
+    }
+  }
 }
 
 TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
