@@ -292,6 +292,8 @@ TEST(AcceptanceDeterminism, ParallelPerceptionGivesTheBytesOfASerialRun) {
                     db = testing::TempDir() + "/acceptance_static_reach_serial/";
   EXPECT_EQ(readFile(da + "timeseries.csv"), readFile(db + "timeseries.csv"));
   EXPECT_EQ(readFile(da + "events.csv"), readFile(db + "events.csv"));
+  EXPECT_EQ(readFile(da + "perception.csv"), readFile(db + "perception.csv"));
+  EXPECT_GT(readFile(da + "perception.csv").size(), 1000u);
   for (auto* s : {&a, &b}) {
     s->erase("real_time_factor");
     s->erase("timing");

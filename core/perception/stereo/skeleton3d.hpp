@@ -49,7 +49,8 @@ struct Skeleton3DParams {
   double hand_slide = 0.6;
   // Stereo sees a limb's surface; its keypoint (a joint centre, the hand's centre) lies
   // behind it. On: each measurement moves away from the eye along its ray by the keypoint's
-  // kSurfaceDepth (skeleton3d.cpp). Off: the surface point itself (the paper's).
+  // kSurfaceDepth (skeleton3d.cpp). Off: the surface point itself (the paper's). Set by
+  // perception.profile (no key of its own: the resolved config of other runs stays the same).
   bool surface_to_centre = true;
   double max_depth_m = 5.0;     // valid depth is (0, max_depth_m] along +z of Cl'
   double min_confidence = 0.5;  // 2D keypoints below are dropped
@@ -60,7 +61,8 @@ struct Skeleton3DParams {
   // lags a moving keypoint by about half the window); kTheilSen the same median of the
   // samples each moved to the frame's time by the Theil–Sen velocity (the median of the
   // pairwise slopes), a robust line fit that follows steady motion without lag and
-  // outvotes as many outliers (29 % of the window; Sen 1968, JASA 63:1379).
+  // outvotes as many outliers (29 % of the window; Sen 1968, JASA 63:1379). Set by
+  // perception.profile (near_field: Theil-Sen, paper: median).
   enum class Temporal { kMedian, kTheilSen } temporal = Temporal::kTheilSen;
   double hold_time_s = 0.2;
   double obstacle_radius_m = 0.035;

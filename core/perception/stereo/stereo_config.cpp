@@ -106,10 +106,6 @@ cfg::NodePtr stereoSchema() {
                                       {"mean", "front", "median"})},
              {"band_m",
               cfg::Double(k.band_m, "depth band of front and median sampling (m)", 0.001, 1.0)},
-             {"surface_to_centre",
-              cfg::Bool(k.surface_to_centre,
-                        "move each measured surface point back along its ray to the joint "
-                        "centre (limb radii, skeleton3d.hpp)")},
              {"max_depth_m", cfg::Double(k.max_depth_m, "farthest valid depth (m)", 0.01)},
              {"min_confidence",
               cfg::Double(k.min_confidence, "2D keypoints below are dropped", 0.0, 1.0)},
@@ -122,11 +118,6 @@ cfg::NodePtr stereoSchema() {
                           "a corrected forearm puts the hand this far beyond the wrist (m)")},
              {"median_window", cfg::Int(k.median_window, "temporal median window (frames), 1 = off",
                                         1, kMaxMedianWindow)},
-             {"temporal", cfg::String("theil_sen",
-                                      "the temporal filter: the paper's per-coordinate median, "
-                                      "or that median of the samples moved to the frame's time "
-                                      "by their Theil-Sen velocity (no lag for steady motion)",
-                                      {"median", "theil_sen"})},
              {"hold_time_s",
               cfg::Double(k.hold_time_s, "a lost keypoint is kept this long (s)", 0.0)},
              {"obstacle_radius_m",
@@ -265,7 +256,6 @@ StereoParams stereoParamsFromNode(const YAML::Node& n, const std::string& file,
                                       : WindowSampling::kMean;
   q.band_m = k["band_m"].as<double>();
   q.hand_slide = k["hand_slide"].as<double>();
-  q.surface_to_centre = k["surface_to_centre"].as<bool>();
   q.max_depth_m = k["max_depth_m"].as<double>();
   q.min_confidence = k["min_confidence"].as<double>();
   q.min_valid_samples = k["min_valid_samples"].as<int>();
@@ -273,8 +263,6 @@ StereoParams stereoParamsFromNode(const YAML::Node& n, const std::string& file,
   q.limbs.hand_beyond_wrist_m = k["hand_beyond_wrist_m"].as<double>();
   q.median_window = k["median_window"].as<int>();
   q.hold_time_s = k["hold_time_s"].as<double>();
-  q.temporal = k["temporal"].as<std::string>() == "median" ? Skeleton3DParams::Temporal::kMedian
-                                                          : Skeleton3DParams::Temporal::kTheilSen;
   q.obstacle_radius_m = k["obstacle_radius_m"].as<double>();
   q.valence.fill(0.0);
   for (const auto& kv : k["valence"]) {
