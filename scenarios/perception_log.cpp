@@ -47,16 +47,14 @@ void PerceptionLog::add(const PerceptionLogFrame& f) {
                : ",,";
     const bool err = tr.valid && out.valid && out.p_R.allFinite();
     const double self = f.report->self_m[k];
-    fmt::format_to(std::back_inserter(buf_), "{:.4f},{},{},{},{},{:.2f},{:.2f},{},{},{},{},{},{},{},{},{}\n",
-                   f.t, core::kKeypointNames[k], tr.valid ? 1 : 0, range(tr.p_R, true),
-                   vec3(tr.p_R, true), true_uv.x(), true_uv.y(), uv,
-                   f.report->measure.valid_samples[k], vec3(me.p_R, me.valid),
-                   range(me.p_R, me.valid),
-                   perceptionDecision(*f.report, usable, me.valid, k),
-                   kStatus[static_cast<int>(f.report->keypoint_status[k])],
-                   vec3(out.p_R, out.valid),
-                   err ? fmt::format("{:.4f}", (out.p_R - tr.p_R).norm()) : "",
-                   me.valid && std::isfinite(self) ? fmt::format("{:.4f}", self) : "");
+    fmt::format_to(
+        std::back_inserter(buf_), "{:.4f},{},{},{},{},{:.2f},{:.2f},{},{},{},{},{},{},{},{},{}\n",
+        f.t, core::kKeypointNames[k], tr.valid ? 1 : 0, range(tr.p_R, true), vec3(tr.p_R, true),
+        true_uv.x(), true_uv.y(), uv, f.report->measure.valid_samples[k], vec3(me.p_R, me.valid),
+        range(me.p_R, me.valid), perceptionDecision(*f.report, usable, me.valid, k),
+        kStatus[static_cast<int>(f.report->keypoint_status[k])], vec3(out.p_R, out.valid),
+        err ? fmt::format("{:.4f}", (out.p_R - tr.p_R).norm()) : "",
+        me.valid && std::isfinite(self) ? fmt::format("{:.4f}", self) : "");
   }
   file_.write(buf_);
 }

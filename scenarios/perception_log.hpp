@@ -8,11 +8,11 @@
 //   pixel in the left original image), conf, u, v (the
 //   network's keypoint, left original image, px; empty when not valid), samples (valid
 //   disparity samples of its window), meas_{x,y,z} (skeleton3D's measurement this frame,
-//   before the plausibility stage), meas_range_m (its distance from the left eye), decision (`passed`, a drop reason of plausibility.hpp,
-//   `unmeasured`, or `none` without a usable 2D keypoint), status (measured / held / lost:
-//   the filter's output), out_{x,y,z} (the position passed to the PPS), error_m (|out −
-//   true| where both exist), self_m (the measured point's signed distance to the robot's
-//   own body, self_model.hpp).
+//   before the plausibility stage), meas_range_m (its distance from the left eye), decision
+//   (`passed`, a drop reason of plausibility.hpp, `unmeasured`, or `none` without a usable 2D
+//   keypoint), status (measured / held / lost: the filter's output), out_{x,y,z} (the position
+//   passed to the PPS), error_m (|out − true| where both exist), self_m (the measured point's
+//   signed distance to the robot's own body, self_model.hpp).
 //
 // Empty cells where a value does not exist. Fixed formats: the same run gives the same bytes.
 #include <Eigen/Core>
@@ -28,9 +28,9 @@ namespace ppsbed::scenarios {
 // One frame as the log needs it (all references valid for the call only).
 struct PerceptionLogFrame {
   double t = 0.0;
-  const core::Skeleton3D* truth = nullptr;      // valid = visible in the left image
-  const core::Keypoints2D* truth2d = nullptr;    // the truth's pixels
-  const core::Keypoints2D* keypoints = nullptr;  // the network's
+  const core::Skeleton3D* truth = nullptr;            // valid = visible in the left image
+  const core::Keypoints2D* truth2d = nullptr;         // the truth's pixels
+  const core::Keypoints2D* keypoints = nullptr;       // the network's
   const core::stereo::FrameReport* report = nullptr;  // with the measurement before the gate
   const core::Skeleton3D* output = nullptr;           // filtered: what the PPS gets
   std::optional<Eigen::Vector3d> p_R_camera;

@@ -24,9 +24,8 @@ void prepareFolder(const RunOptions& o) {
     if (!o.force)
       throw core::InputError(o.out_dir +
                              ": output folder exists (use --force to replace its files)");
-    for (const char* f :
-         {"timeseries.csv", "events.csv", "summary.json", "config.yaml", "timing.csv", "video.mp4",
-          "perception.csv"})
+    for (const char* f : {"timeseries.csv", "events.csv", "summary.json", "config.yaml",
+                          "timing.csv", "video.mp4", "perception.csv"})
       fs::remove(fs::path(o.out_dir) / f);
   }
   fs::create_directories(o.out_dir);

@@ -78,9 +78,8 @@ void landFrame(const RunModel& m, RunState& s) {
     s.log->event(r.t, "no_3d", core::stereo::frameStatusName(r.report.status));
   if (s.perception_log) {
     const FrameTruth& ft = s.in_flight;
-    s.perception_log->add(
-        {r.t, &ft.truth, &ft.truth2d, &r.keypoints.keypoints, &r.report, &r.skeleton,
-         ft.p_R_camera});
+    s.perception_log->add({r.t, &ft.truth, &ft.truth2d, &r.keypoints.keypoints, &r.report,
+                           &r.skeleton, ft.p_R_camera});
   }
   Perceived out;
   out.t = r.t;

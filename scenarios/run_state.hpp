@@ -136,7 +136,7 @@ struct RunState {
   cv::Mat video_frame;
   std::unique_ptr<AtomicFile> timing;
   std::unique_ptr<PerceptionLog> perception_log;  // camera perception only
-  std::unique_ptr<Bookkeeping> bookkeeping;  // last: its worker uses the log and the probe
+  std::unique_ptr<Bookkeeping> bookkeeping;       // last: its worker uses the log and the probe
   std::optional<Eigen::Vector3d> last_hand_p, last_forearm_p;
   core::Skeleton3D no_skeleton;
   int progress_next = 1;

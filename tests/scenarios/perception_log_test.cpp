@@ -45,8 +45,8 @@ TEST(PerceptionLog, EachKeypointGetsItsDecisionAndTheErrorOfWhatWasPassed) {
   out.points[I(Keypoint::kHead)] = {Eigen::Vector3d(-1, 0, 0.03), true};
   kp.points[I(Keypoint::kLeftHand)] = {Eigen::Vector2d(200, 150), 0.8, true};
   report.measured.points[I(Keypoint::kLeftHand)] = {Eigen::Vector3d(-3, 0, 0), true};
-  report.plausibility.dropped[static_cast<int>(st::Implausible::kBackground)]
-                             [I(Keypoint::kLeftHand)] = 1;
+  report.plausibility
+      .dropped[static_cast<int>(st::Implausible::kBackground)][I(Keypoint::kLeftHand)] = 1;
   report.keypoint_status[I(Keypoint::kLeftHand)] = st::KeypointStatus::kHeld;
   out.points[I(Keypoint::kLeftHand)] = {Eigen::Vector3d(-1.1, 0, 0), true};
   report.keypoint_status[I(Keypoint::kRightKnee)] = st::KeypointStatus::kLost;

@@ -44,14 +44,13 @@ Eigen::Vector3d windowPoint(Eigen::Vector3d* p, int n, const Skeleton3DParams& p
 
 }  // namespace
 
-const std::array<double, kNumKeypoints> kSurfaceDepth = {
-    0.0,                    // head (nose)
-    0.038, 0.038,           // shoulders: r 4.9 cm
-    0.032, 0.032,           // elbows: r 4.1 cm
-    0.030, 0.030,           // hands
-    0.072, 0.072,           // hips: r 9.2 cm
-    0.047, 0.047,           // knees: r 6.0 cm
-    0.029, 0.029};          // ankles: r 3.7 cm
+const std::array<double, kNumKeypoints> kSurfaceDepth = {0.0,            // head (nose)
+                                                         0.038, 0.038,   // shoulders: r 4.9 cm
+                                                         0.032, 0.032,   // elbows: r 4.1 cm
+                                                         0.030, 0.030,   // hands
+                                                         0.072, 0.072,   // hips: r 9.2 cm
+                                                         0.047, 0.047,   // knees: r 6.0 cm
+                                                         0.029, 0.029};  // ankles: r 3.7 cm
 
 void checkSkeleton3DParams(const Skeleton3DParams& p) {
   std::ostringstream msg;
@@ -183,7 +182,7 @@ void SkeletonFilter::reset() {
 // The track's output at time t from its window (skeleton3d.hpp: Temporal).
 void SkeletonFilter::filterTrack(Track& tr, double t) const {
   std::array<double, kMaxMedianWindow> buf;
-  std::array<double, kMaxMedianWindow * (kMaxMedianWindow - 1) / 2> slopes;
+  std::array<double, kMaxMedianWindow*(kMaxMedianWindow - 1) / 2> slopes;
   for (int c = 0; c < 3; ++c) {
     double v = 0.0;
     if (temporal_ == Skeleton3DParams::Temporal::kTheilSen) {

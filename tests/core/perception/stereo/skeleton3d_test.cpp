@@ -253,7 +253,7 @@ Skeleton3D measured(double t, const Eigen::Vector3d& p, int k = 0) {
 }  // namespace
 
 TEST(SkeletonFilter, MedianRemovesASingleFrameSpike) {
-  st::Skeleton3DParams p;  // median window 9
+  st::Skeleton3DParams p;                                // median window 9
   p.temporal = st::Skeleton3DParams::Temporal::kMedian;  // the paper's
   st::SkeletonFilter f(p);
   Skeleton3D out;
@@ -291,8 +291,8 @@ TEST(SkeletonFilter, MedianOfAStepFollowsAfterHalfTheWindow) {
 // slope but those with the outlier is the true one) and outvotes the outlier.
 TEST(SkeletonFilter, TheilSenFollowsSteadyMotionWithoutTheMediansLag) {
   const Eigen::Vector3d p0(-1.0, 0.1, 0.3), v(0.5, -0.1, 0.0);
-  for (auto temporal : {st::Skeleton3DParams::Temporal::kMedian,
-                        st::Skeleton3DParams::Temporal::kTheilSen}) {
+  for (auto temporal :
+       {st::Skeleton3DParams::Temporal::kMedian, st::Skeleton3DParams::Temporal::kTheilSen}) {
     st::Skeleton3DParams p;  // window 9
     p.temporal = temporal;
     st::SkeletonFilter f(p);
