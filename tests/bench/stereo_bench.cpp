@@ -116,6 +116,9 @@ void BM_Skeleton3D(benchmark::State& state) {
   const bool near = state.range(0) == 1;
   params.skeleton.sampling = near ? st::WindowSampling::kMedian : st::WindowSampling::kMean;
   params.skeleton.limbs.enabled = !near;
+  params.skeleton.surface_to_centre = near;  // as perception.profile sets them
+  params.skeleton.temporal =
+      near ? st::Skeleton3DParams::Temporal::kTheilSen : st::Skeleton3DParams::Temporal::kMedian;
   st::PlausibilityGate gate(params.plausibility);
   st::PlausibilityCounts counts;
   const auto robot = ppsbed::core::kinematics::loadUrdfFile(std::string(PPSBED_SOURCE_DIR) +

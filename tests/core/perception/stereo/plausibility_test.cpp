@@ -194,42 +194,37 @@ TEST(Plausibility, OneWrongTrunkPointIsOutvotedByTheOthers) {
   EXPECT_EQ(counts.of(st::Implausible::kLimbLength), 1);
 }
 
+// A shoulder with the depth of an arm in front of it (the same pixel, 0.3 m nearer than the
+// trunk) is occluded. So is one 0.375 m nearer than its twin with the hips out of view and
+// the head leaning 0.12 m in: of the three trunk points left the median is the head (1.33 m),
+// less than occluder_m behind it, but against the body's depth without it (head and twin:
+// 1.415 m) it is 0.29 m in front.
 TEST(Plausibility, AShoulderWithTheDepthOfAnArmInFrontOfItIsOccluded) {
-  Rig rig;
-  st::PlausibilityParams params;
-  st::PlausibilityGate gate(params);
-  st::PlausibilityCounts counts;
-  const double time = learn(gate, rig, 3, counts);
-  auto p = personInCamera();
-  p[I(Keypoint::kRightShoulder)] *= 0.8;  // the same pixel, 0.3 m nearer than the trunk
-  Frame f = frameOf(rig, p, time);
-  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
-  EXPECT_EQ(onlyDropped(f.raw), I(Keypoint::kRightShoulder));
-  EXPECT_EQ(
-      counts.dropped[static_cast<int>(st::Implausible::kOccluded)][I(Keypoint::kRightShoulder)], 1);
-}
-
-// The hips out of view and the head leaning 0.25 m in: of the three trunk points left, the
-// median is the head, and a shoulder with the depth of a hand in front of it (0.45 m nearer
-// than its twin) lies less than occluder_m before it. Against the body's depth without it
-// (head and twin: 1.375 m) it is 0.33 m in front: occluded.
-TEST(Plausibility, AShoulderIsOccludedAgainstTheBodyWithoutItself) {
-  Rig rig;
-  st::PlausibilityParams params;
-  st::PlausibilityGate gate(params);
-  st::PlausibilityCounts counts;
-  const double time = learn(gate, rig, 3, counts);
-  auto p = personInCamera();
-  p[I(Keypoint::kHead)] *= 1.25 / p[I(Keypoint::kHead)].z();  // the same pixel, at 1.25 m
-  p[I(Keypoint::kRightShoulder)] *= 0.7;                      // at 1.05 m
-  Frame f = frameOf(rig, p, time);
-  f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
-  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
-  EXPECT_FALSE(f.raw.points[I(Keypoint::kRightShoulder)].valid);
-  EXPECT_EQ(
-      counts.dropped[static_cast<int>(st::Implausible::kOccluded)][I(Keypoint::kRightShoulder)], 1);
-  for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder})
-    EXPECT_TRUE(f.raw.points[I(k)].valid) << ppsbed::core::kKeypointNames[I(k)];
+  for (bool leaning : {false, true}) {
+    Rig rig;
+    st::PlausibilityParams params;
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    const double time = learn(gate, rig, 3, counts);
+    auto p = personInCamera();
+    if (leaning) p[I(Keypoint::kHead)] *= 1.33 / p[I(Keypoint::kHead)].z();
+    p[I(Keypoint::kRightShoulder)] *= leaning ? 0.75 : 0.8;
+    Frame f = frameOf(rig, p, time);
+    if (leaning)
+      f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid =
+          false;
+    gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+    if (!leaning) {
+      EXPECT_EQ(onlyDropped(f.raw), I(Keypoint::kRightShoulder));
+    }
+    EXPECT_FALSE(f.raw.points[I(Keypoint::kRightShoulder)].valid) << leaning;
+    EXPECT_EQ(
+        counts.dropped[static_cast<int>(st::Implausible::kOccluded)][I(Keypoint::kRightShoulder)],
+        1)
+        << leaning;
+    for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder})
+      EXPECT_TRUE(f.raw.points[I(k)].valid) << ppsbed::core::kKeypointNames[I(k)];
+  }
 }
 
 TEST(Plausibility, LimbsAreLearnedOnlyWhereTheLeftAndRightTwinsAgree) {
