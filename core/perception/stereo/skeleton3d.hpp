@@ -47,17 +47,36 @@ struct Skeleton3DParams {
   // puts the hand one segment out, on the fingertips at the image border, which the right
   // eye does not see.
   double hand_slide = 0.6;
+  // Stereo sees a limb's surface; its keypoint (a joint centre, the hand's centre) lies
+  // behind it. On: each measurement moves away from the eye along its ray by the keypoint's
+  // kSurfaceDepth (skeleton3d.cpp). Off: the surface point itself (the paper's). Set by
+  // perception.profile (no key of its own: the resolved config of other runs stays the same).
+  bool surface_to_centre = true;
   double max_depth_m = 5.0;     // valid depth is (0, max_depth_m] along +z of Cl'
   double min_confidence = 0.5;  // 2D keypoints below are dropped
   int min_valid_samples = 1;    // of the window's samples
   LimbConstraintParams limbs;
   int median_window = 9;  // frames, 1 … kMaxMedianWindow (1 = no filter)
+  // The temporal filter over those frames: kMedian the paper's per-coordinate median (it
+  // lags a moving keypoint by about half the window); kTheilSen the same median of the
+  // samples each moved to the frame's time by the Theil–Sen velocity (the median of the
+  // pairwise slopes), a robust line fit that follows steady motion without lag and
+  // outvotes as many outliers (29 % of the window; Sen 1968, JASA 63:1379). Set by
+  // perception.profile (near_field: Theil-Sen, paper: median).
+  enum class Temporal { kMedian, kTheilSen } temporal = Temporal::kTheilSen;
   double hold_time_s = 0.2;
   double obstacle_radius_m = 0.035;
   std::array<double, kNumKeypoints> valence{};      // θ ∈ [−1, 1] per keypoint, default 0
   std::array<bool, kNumKeypoints> obstacle_part{};  // which keypoints become obstacles
   Skeleton3DParams() { obstacle_part.fill(true); }
 };
+
+// How far behind the visible surface each keypoint lies (m): (π/4)·r for a limb of radius
+// r — the mean depth of a cylinder's visible half over the window — with r = C / 2π from
+// adult circumferences (upper arm 31 cm, elbow 26 cm, thigh 58 cm, knee 38 cm, ankle 23 cm;
+// ANSUR II medians, rounded); the hand 3 cm (half its breadth, ≈ 8.5 cm, seen edge-on,
+// and half its thickness, ≈ 3 cm, seen flat, averaged); the nose is a surface point.
+extern const std::array<double, kNumKeypoints> kSurfaceDepth;
 
 // Whether measureSkeleton uses a 2D keypoint: valid, confident enough and finite.
 inline bool usableKeypoint(const Keypoint2D& k, const Skeleton3DParams& p) {
@@ -106,13 +125,16 @@ class SkeletonFilter {
  private:
   struct Track {
     std::array<Eigen::Vector3d, kMaxMedianWindow> history;
+    std::array<double, kMaxMedianWindow> times{};
     int count = 0, next = 0;
     bool has_output = false;
     double last_measured_t = 0.0;
     Eigen::Vector3d output = Eigen::Vector3d::Zero();
   };
+  void filterTrack(Track& tr, double t) const;
   int window_;
   double hold_;
+  Skeleton3DParams::Temporal temporal_;
   bool started_ = false;
   double last_t_ = 0.0;
   std::array<Track, kNumKeypoints> tracks_;

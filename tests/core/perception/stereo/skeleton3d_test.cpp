@@ -88,6 +88,35 @@ TEST(MeasureSkeleton, PlaneAtKnownDepthWithinOnePercent) {
   }
 }
 
+// Stereo sees the surface; a joint centre lies behind it. With surface_to_centre each
+// keypoint moves away from the eye along its ray by its limb's depth (the nose by none),
+// without it the surface point itself stays (the paper's).
+TEST(MeasureSkeleton, SurfacePointsMoveBackAlongTheRayToTheJointCentre) {
+  Rig s;
+  t::Scene scene;
+  scene.planes.push_back({t::inFront(1.0), Eigen::Vector3d(1.0, 0.2, -0.1).normalized()});
+  const cv::Mat disp = analyticDisparity(s.rect, scene);
+  const Eigen::Vector2d uv(170.0, 110.0);
+  const Eigen::Vector3d surface = s.surfaceAt(scene, uv);
+  const Eigen::Vector3d ray = (surface - s.X_RCl.translation()).normalized();
+  for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftHand, Keypoint::kRightShoulder}) {
+    for (bool on : {true, false}) {
+      st::Skeleton3DParams p;
+      p.surface_to_centre = on;
+      Skeleton3D raw;
+      st::MeasureInfo info;
+      st::measureSkeleton(s.rect, disp, oneKeypoint(k, uv), p, raw, info);
+      const int i = static_cast<int>(k);
+      ASSERT_TRUE(raw.points[i].valid);
+      const double behind = on ? st::kSurfaceDepth[i] : 0.0;
+      EXPECT_LT((raw.points[i].p_R - (surface + behind * ray)).norm(), 0.005)
+          << ppsbed::core::kKeypointNames[i] << " " << on;
+    }
+  }
+  EXPECT_EQ(st::kSurfaceDepth[static_cast<int>(Keypoint::kHead)], 0.0);
+  EXPECT_NEAR(st::kSurfaceDepth[static_cast<int>(Keypoint::kLeftHand)], 0.03, 1e-12);
+}
+
 TEST(MeasureSkeleton, BoxFaceAndBackgroundEachGetTheirDepth) {
   Rig s(0.0, 4 * kDeg);
   t::Scene scene;
@@ -101,7 +130,9 @@ TEST(MeasureSkeleton, BoxFaceAndBackgroundEachGetTheirDepth) {
   kp.points[1] = {t::project(s.k, s.X_RCl, wall), 1.0, true};
   Skeleton3D raw;
   st::MeasureInfo info;
-  st::measureSkeleton(s.rect, disp, kp, {}, raw, info);
+  st::Skeleton3DParams p;
+  p.surface_to_centre = false;  // the truths here are the surfaces
+  st::measureSkeleton(s.rect, disp, kp, p, raw, info);
   ASSERT_TRUE(raw.points[0].valid && raw.points[1].valid);
   EXPECT_LT((raw.points[0].p_R - face).norm(), 0.01 * 0.9);
   EXPECT_LT((raw.points[1].p_R - wall).norm(), 0.01 * 2.0);
@@ -131,6 +162,7 @@ TEST(MeasureSkeleton, FrontSamplingKeepsTheNearSurfaceOfAWindowAcrossAnEdge) {
   const auto depth = [&](st::WindowSampling mode) {
     st::Skeleton3DParams p;
     p.sampling = mode;
+    p.surface_to_centre = false;  // the surfaces' depths are compared
     Skeleton3D raw;
     st::MeasureInfo info;
     st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kLeftHand, uv), p, raw, info);
@@ -156,6 +188,7 @@ TEST(MeasureSkeleton, AHandTheRightEyeCannotSeeSlidesTowardsItsElbow) {
   kp.points[static_cast<int>(Keypoint::kLeftElbow)] = {Eigen::Vector2d(160, 120), 1.0, false};
   const double d = s.rect.focalRect() * s.rect.baseline() / 0.3;
   st::Skeleton3DParams p;
+  p.surface_to_centre = false;  // the wall's depth is compared
   Skeleton3D raw;
   st::MeasureInfo info;
   st::measureSkeleton(s.rect, disp, kp, p, raw, info);
@@ -220,7 +253,8 @@ Skeleton3D measured(double t, const Eigen::Vector3d& p, int k = 0) {
 }  // namespace
 
 TEST(SkeletonFilter, MedianRemovesASingleFrameSpike) {
-  st::Skeleton3DParams p;  // median window 9
+  st::Skeleton3DParams p;                                // median window 9
+  p.temporal = st::Skeleton3DParams::Temporal::kMedian;  // the paper's
   st::SkeletonFilter f(p);
   Skeleton3D out;
   std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
@@ -240,6 +274,7 @@ TEST(SkeletonFilter, MedianRemovesASingleFrameSpike) {
 TEST(SkeletonFilter, MedianOfAStepFollowsAfterHalfTheWindow) {
   st::Skeleton3DParams p;
   p.median_window = 5;
+  p.temporal = st::Skeleton3DParams::Temporal::kMedian;  // the paper's
   st::SkeletonFilter f(p);
   Skeleton3D out;
   std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
@@ -249,6 +284,32 @@ TEST(SkeletonFilter, MedianOfAStepFollowsAfterHalfTheWindow) {
   EXPECT_EQ(out.points[0].p_R, Eigen::Vector3d::Zero());  // 2 of 5 new
   f.update(measured(0.21, Eigen::Vector3d(1, 1, 1)), out, status);
   EXPECT_EQ(out.points[0].p_R, Eigen::Vector3d::Ones());  // 3 of 5 new
+}
+
+// A keypoint moving at 0.5 m/s with one frame on the background: the paper's median trails it
+// by half the window (4 frames, 6.7 cm); the Theil-Sen filter follows the line itself (every
+// slope but those with the outlier is the true one) and outvotes the outlier.
+TEST(SkeletonFilter, TheilSenFollowsSteadyMotionWithoutTheMediansLag) {
+  const Eigen::Vector3d p0(-1.0, 0.1, 0.3), v(0.5, -0.1, 0.0);
+  for (auto temporal :
+       {st::Skeleton3DParams::Temporal::kMedian, st::Skeleton3DParams::Temporal::kTheilSen}) {
+    st::Skeleton3DParams p;  // window 9
+    p.temporal = temporal;
+    st::SkeletonFilter f(p);
+    Skeleton3D out;
+    std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+    for (int i = 0; i < 20; ++i) {
+      const double t = i / 30.0;
+      const Eigen::Vector3d truth = p0 + v * t;
+      f.update(measured(t, i == 14 ? Eigen::Vector3d(-3.0, 0.0, 0.0) : truth), out, status);
+      if (i < 9) continue;
+      const double err = (out.points[0].p_R - truth).norm();
+      if (temporal == st::Skeleton3DParams::Temporal::kTheilSen)
+        EXPECT_LT(err, 1e-9) << i;
+      else if (i < 14 || i > 14 + 8)
+        EXPECT_NEAR(err, 4.0 / 30.0 * v.norm(), 1e-9) << i;
+    }
+  }
 }
 
 TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
