@@ -22,11 +22,8 @@ add_executable(scenarios_unit_tests
   ${PROJECT_SOURCE_DIR}/tests/scenarios/serial_worker_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/scenarios/frame_perception_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/scenarios/bookkeeping_test.cpp
-<<<<<<< HEAD
   ${PROJECT_SOURCE_DIR}/tests/scenarios/episodes_test.cpp
-=======
   ${PROJECT_SOURCE_DIR}/tests/scenarios/perception_log_test.cpp
->>>>>>> wt/seeing
   ${PROJECT_SOURCE_DIR}/tests/core/perception/stereo/synthetic_scene.cpp)
 target_link_libraries(scenarios_unit_tests PRIVATE ppsbed_scenarios ppsbed_test_main)
 gtest_discover_tests(scenarios_unit_tests
