@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/input/files.hpp"
 #include "core/input/input_error.hpp"
 #include "core/perception/keypoints/keypoints_config.hpp"
 #include "core/pps/config.hpp"
@@ -21,7 +22,7 @@ namespace {
 void prepareFolder(const RunOptions& o) {
   // Bad input (exit status 2 on the command line): std::invalid_argument.
   if (o.out_dir.empty()) throw core::InputError("no output folder given (--out DIR)");
-  if (fs::exists(o.out_dir)) {
+  if (ppsbed::core::input::pathExists(o.out_dir)) {
     if (!o.force)
       throw core::InputError(o.out_dir +
                              ": output folder exists (use --force to replace its files)");
@@ -81,7 +82,12 @@ void setupHuman(const Scenario& sc, RunModel& m, RunState& s) {
   // Targets may be given in a robot link's frame, taken at the initial configuration.
   s.motion = sim::human::makeMotion(human_node, s.mannequin->skeleton(), sc.file, sc.base_dir,
                                     sc.X_WR, robotFrames(m.robot, m.q0));
-  s.probe = std::make_unique<sim::clearance::ClearanceProbe>(m.robot);
+  // The profile's `parts` (checked against kPartNames, the probe's part names, at load).
+  sim::clearance::LinkParts link_parts;
+  for (const auto& [part, links] : sc.profile.parts)
+    for (const auto& link : links)
+      link_parts[link] = sim::clearance::robotPartFromName(part).value();
+  s.probe = std::make_unique<sim::clearance::ClearanceProbe>(m.robot, link_parts);
   s.colliders = std::make_unique<sim::clearance::HumanColliders>(s.mannequin->capsules_W());
   s.colliders->addTo(s.world->collisionWorld(), sim::world::kOtherCollisionGroup,
                      sim::world::kRobotCollisionGroup);

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/control/control_config.hpp"
+#include "core/input/files.hpp"
 #include "core/kinematics/head.hpp"
 #include "core/perception/keypoints/keypoints_config.hpp"
 #include "core/perception/stereo/stereo_config.hpp"
@@ -194,7 +195,7 @@ void parseRobot(const YAML::Node& robot, Scenario& s) {
       core::robot::profilePath(profile, s.base_dir, s.file + ": key 'robot.profile'"));
   const std::string urdf = robot["urdf"].as<std::string>();
   if (urdf.empty() && !s.profile.urdf.empty()) {
-    if (!std::filesystem::exists(s.profile.urdf))
+    if (!ppsbed::core::input::pathExists(s.profile.urdf))
       fail(s, "robot.profile", "profile's urdf '" + s.profile.urdf + "' does not exist");
     s.urdf_path = s.profile.urdf;
   } else if (urdf.empty()) {
@@ -202,7 +203,7 @@ void parseRobot(const YAML::Node& robot, Scenario& s) {
   } else {
     std::filesystem::path p(urdf);
     if (p.is_relative()) p = std::filesystem::path(s.base_dir) / p;
-    if (!std::filesystem::exists(p))
+    if (!ppsbed::core::input::pathExists(p))
       fail(s, "robot.urdf", "file '" + p.string() + "' does not exist");
     s.urdf_path = p.lexically_normal().string();
   }

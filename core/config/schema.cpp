@@ -466,7 +466,8 @@ void applyOverride(const Node& schema, YAML::Node& doc, const std::string& assig
 }
 
 YAML::Node loadFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError(path + ": cannot open file (no such file)");
+  if (!ppsbed::core::input::pathExists(path))
+    throw ConfigError(path + ": cannot open file (no such file)");
   const std::string text = input::readInputFileAs<ConfigError>(path, "YAML file", kMaxYamlBytes);
   // YAML is UTF-8 here; yaml-cpp does not check, and a byte that is not would end in an
   // output file (config.yaml, the JSON of a batch plan) that cannot be written.

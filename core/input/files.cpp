@@ -65,6 +65,16 @@ void checkPathLength(std::string_view path, std::string_view what) {
   }
 }
 
+bool pathExists(const std::string& path) {
+  std::error_code ec;
+  const bool exists = fs::exists(path, ec);
+  if (ec) {
+    checkPathLength(path, "path");
+    fail(shortPath(path), "a path that can be looked up", ec.message());
+  }
+  return exists;
+}
+
 std::uintmax_t checkInputFile(const std::string& path, std::string_view what,
                               std::uintmax_t max_bytes) {
   checkPathLength(path, what);

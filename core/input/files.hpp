@@ -27,6 +27,11 @@ std::string shortPath(std::string_view path);
 // Throws unless `path` is within the lengths above; `what` names it ("output folder").
 void checkPathLength(std::string_view path, std::string_view what);
 
+// std::filesystem::exists() for a path a user gave, without its filesystem_error: a name too
+// long for the file system (or a path beyond the lengths above) is an InputError naming it,
+// another failure to look (permissions) an InputError with the system's reason.
+bool pathExists(const std::string& path);
+
 // Throws unless `path` is a regular file of at most max_bytes; returns its size. `what`
 // names the kind of file expected ("URDF file").
 std::uintmax_t checkInputFile(const std::string& path, std::string_view what,

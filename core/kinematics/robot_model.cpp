@@ -99,7 +99,7 @@ Geometry convertGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& ori
       out.type = GeometryType::kMesh;
       const std::filesystem::path p =
           resolveMeshUri(m->filename, meshes.dir, *meshes.packages, source + ": " + element);
-      if (!std::filesystem::exists(p))
+      if (!ppsbed::core::input::pathExists(p))
         fail(source, element, "mesh file '" + p.string() + "' does not exist");
       std::error_code ec;
       if (!std::filesystem::is_regular_file(p, ec))

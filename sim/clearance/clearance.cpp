@@ -137,11 +137,13 @@ std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::
   return out;
 }
 
-std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot, int* skipped) {
+std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot, int* skipped,
+                                    const LinkParts& parts) {
   std::vector<RobotShape> shapes;
   int n_skipped = 0;
   for (int l = 0; l < static_cast<int>(robot.links.size()); ++l) {
-    const auto part = robotPartOfLink(robot.links[l].name);
+    const auto listed = parts.find(robot.links[l].name);
+    const auto part = listed != parts.end() ? listed->second : robotPartOfLink(robot.links[l].name);
     if (!part) continue;
     for (const auto& g : robot.links[l].collisions) {
       RobotShape s{*part, l, g.type, g.size, g.X_LG, {}};
@@ -185,10 +187,10 @@ ClearanceProbe::ClearanceProbe(std::pair<std::vector<RobotShape>, int> shapes_an
   skipped_ = shapes_and_skipped.second;
 }
 
-ClearanceProbe::ClearanceProbe(const core::kinematics::RobotModel& robot)
-    : ClearanceProbe([&robot] {
+ClearanceProbe::ClearanceProbe(const core::kinematics::RobotModel& robot, const LinkParts& parts)
+    : ClearanceProbe([&robot, &parts] {
         int skipped = 0;
-        auto shapes = robotShapes(robot, &skipped);
+        auto shapes = robotShapes(robot, &skipped, parts);
         return std::pair{std::move(shapes), skipped};
       }()) {}
 

@@ -18,6 +18,7 @@
 // one GJK query per (robot shape, human capsule) pair, keeping the minimum per part pair.
 #include <Eigen/Geometry>
 #include <array>
+#include <map>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -43,14 +44,18 @@ struct RobotShape {
 // The part a link belongs to by the naming rule above, or nullopt.
 std::optional<RobotPart> robotPartOfLink(const std::string& link_name);
 
-// The collision shapes of a robot model, grouped into parts (unreadable meshes skipped).
+// Links assigned to parts by name (a robot profile's `parts`), before the naming rule.
+using LinkParts = std::map<std::string, RobotPart>;
+
+// The collision shapes of a robot model, grouped into parts: a link in `parts` belongs to
+// that part, the others by the naming rule (unreadable meshes skipped).
 std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot,
-                                    int* skipped = nullptr);
+                                    int* skipped = nullptr, const LinkParts& parts = {});
 
 class ClearanceProbe {
  public:
   explicit ClearanceProbe(std::vector<RobotShape> shapes);
-  explicit ClearanceProbe(const core::kinematics::RobotModel& robot);
+  explicit ClearanceProbe(const core::kinematics::RobotModel& robot, const LinkParts& parts = {});
   ~ClearanceProbe();
   ClearanceProbe(ClearanceProbe&&) noexcept;
   ClearanceProbe& operator=(ClearanceProbe&&) noexcept;

@@ -35,7 +35,7 @@ struct Node {
 // The BVH file read by assimp, after the checks of bvh_check.hpp (nesting, numbers, frames,
 // frame time) on its text; `imp` owns the scene.
 const aiScene* readBvhScene(Assimp::Importer& imp, const std::string& path) {
-  if (!std::filesystem::exists(path))
+  if (!ppsbed::core::input::pathExists(path))
     throw cfg::ConfigError("BVH file '" + path + "' does not exist");
   const std::string text =
       core::input::readInputFileAs<cfg::ConfigError>(path, "BVH file", kMaxBvhBytes);

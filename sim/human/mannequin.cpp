@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/input/files.hpp"
+
 namespace ppsbed::sim::human {
 
 Mannequin::Mannequin(ModelKind kind, std::string source, SkeletonModel model,
@@ -77,13 +79,13 @@ void Mannequin::setSkeletonPose(const HumanPose& pose) {
 
 std::string findMakeHumanMesh() {
   if (const char* env = std::getenv("PPSBED_HUMAN_MESH"); env && *env) {
-    if (!std::filesystem::exists(env))
+    if (!ppsbed::core::input::pathExists(env))
       throw std::runtime_error(std::string("PPSBED_HUMAN_MESH names '") + env +
                                "', which does not exist");
     return env;
   }
   const std::string path = "/usr/share/assimp/models/Collada/human.zae";
-  if (!std::filesystem::exists(path))
+  if (!ppsbed::core::input::pathExists(path))
     throw std::runtime_error(
         "the MakeHuman mesh " + path +
         " is missing: install the Debian package assimp-testmodels (sudo apt-get install "

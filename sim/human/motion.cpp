@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/input/files.hpp"
 #include "sim/human/bvh.hpp"
 #include "sim/human/dofs.hpp"
 #include "sim/human/ik.hpp"
@@ -401,7 +402,7 @@ MannequinSpec mannequinSpec(const YAML::Node& h, const std::string& file,
   for (const auto& [key, p] : {std::pair{"file", spec.mesh_path},
                                {"rig", spec.rig_path},
                                {"bone_map", spec.bone_map_path}})
-    if (!p.empty() && !std::filesystem::exists(p))
+    if (!p.empty() && !ppsbed::core::input::pathExists(p))
       throw cfg::ConfigError(file + ": key 'human." + key + "': file '" + p + "' does not exist");
   return spec;
 }

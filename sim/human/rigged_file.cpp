@@ -10,6 +10,7 @@
 #include <map>
 
 #include "core/config/schema.hpp"
+#include "core/input/files.hpp"
 #include "sim/human/body_geometry.hpp"
 #include "sim/human/bone_map.hpp"
 #include "sim/import/checked_import.hpp"
@@ -164,7 +165,7 @@ void placeSitesFromBones(const std::vector<Eigen::Vector3f>& pos,
 }  // namespace
 
 Mannequin loadRiggedFile(const std::string& path, const std::string& bone_map_path, double height) {
-  if (!std::filesystem::exists(path))
+  if (!ppsbed::core::input::pathExists(path))
     throw cfg::ConfigError("rigged model '" + path + "' does not exist");
   Assimp::Importer imp;
   const aiScene* scene =

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/input/files.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace ppsbed::tools::batch {
@@ -70,7 +71,7 @@ Sweep loadSweep(const std::string& path) {
   s.scenario = std::filesystem::path(scenario).is_absolute()
                    ? scenario
                    : (base / scenario).lexically_normal().string();
-  if (!std::filesystem::exists(s.scenario))
+  if (!ppsbed::core::input::pathExists(s.scenario))
     fail(path, "scenario", "file '" + s.scenario + "' does not exist");
   for (const auto& v : r["set"]) {
     const std::string a = v.as<std::string>();

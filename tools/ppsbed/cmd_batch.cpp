@@ -71,10 +71,10 @@ void checkArgs(const BatchArgs& a) {
 bool prepareOutput(const BatchArgs& a, const fs::path& out, const fs::path& catalog_path,
                    const std::string& plan) {
   bool fresh = true;
-  if (fs::exists(out)) {
+  if (ppsbed::core::input::pathExists(out)) {
     if (!fs::is_directory(out))
       throw ppsbed::cli::UsageError(out.string() + ": exists and is not a folder");
-    if (fs::exists(catalog_path)) {
+    if (ppsbed::core::input::pathExists(catalog_path)) {
       bt::Catalog probe(catalog_path.string());
       if (probe.meta("plan") == plan) {
         fresh = false;

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/input/files.hpp"
 #include "tools/ppsbed/command.hpp"
 
 #include "tools/batch/process.hpp"
@@ -38,7 +39,7 @@ std::string plotScript() {
   const char* env = std::getenv("PPSBED_SOURCE_DIR");
   const fs::path root = env && *env ? fs::path(env) : fs::path(PPSBED_SOURCE_DIR);
   const fs::path script = root / "tools" / "plot" / "plot_run.py";
-  if (!fs::exists(script))
+  if (!ppsbed::core::input::pathExists(script))
     throw std::runtime_error(script.string() +
                              ": the plotting script is missing (set PPSBED_SOURCE_DIR to the "
                              "ppsbed source tree)");
@@ -52,12 +53,12 @@ void run(const PlotArgs& a) {
   if (!fs::is_directory(a.run_dir))
     throw ppsbed::cli::UsageError(a.run_dir + ": run folder does not exist");
   for (const char* f : {"timeseries.csv", "config.yaml"})
-    if (!fs::exists(fs::path(a.run_dir) / f))
+    if (!ppsbed::core::input::pathExists(fs::path(a.run_dir) / f))
       throw ppsbed::cli::UsageError(a.run_dir + ": not a run folder (no " + f +
                                     "; make one with ppsbed run)");
   if (a.dpi < 30 || a.dpi > 600) throw ppsbed::cli::UsageError("plot: --dpi must be in [30, 600]");
   const std::string py = python();
-  if (!fs::exists(py))
+  if (!ppsbed::core::input::pathExists(py))
     throw std::runtime_error(py +
                              " is missing: install the Debian packages python3 and "
                              "python3-matplotlib");

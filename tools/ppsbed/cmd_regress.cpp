@@ -99,7 +99,8 @@ bt::Baseline newBaseline(const RegressArgs& a) {
   b.file = file.string();
   // The scenario path as seen from the baseline's folder.
   b.scenario = fs::relative(fs::absolute(a.add), fs::absolute(a.baselines)).string();
-  if (!fs::exists(a.add)) throw ppsbed::core::config::ConfigError(a.add + ": cannot open file");
+  if (!ppsbed::core::input::pathExists(a.add))
+    throw ppsbed::core::config::ConfigError(a.add + ": cannot open file");
   b.overrides = a.sets;
   // The seed is pinned in the baseline (the scenario's own when --seed is not given).
   const auto scenario = ppsbed::scenarios::loadScenario(b.scenarioPath(), b.overrides);
@@ -117,7 +118,7 @@ std::string workFolder(const RegressArgs& a, TempFolder& temp) {
     work = temp.path = tmpl;
   } else {
     ppsbed::core::input::checkPathLength(work, "--keep folder");
-    if (fs::exists(work) && !fs::is_empty(work))
+    if (ppsbed::core::input::pathExists(work) && !fs::is_empty(work))
       throw ppsbed::cli::UsageError(work + ": --keep folder exists and is not empty");
   }
   fs::create_directories(work);

@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "core/input/files.hpp"
 #include "core/pps/pps.hpp"
 #include "core/pps/profile.hpp"
 #include "scenarios/scenario.hpp"
@@ -30,7 +31,7 @@ namespace pps = ppsbed::core::pps;
 std::string sourceFile(const std::string& rel) {
   const char* env = std::getenv("PPSBED_SOURCE_DIR");
   const fs::path p = fs::path(env && *env ? env : PPSBED_SOURCE_DIR) / rel;
-  if (!fs::exists(p))
+  if (!ppsbed::core::input::pathExists(p))
     throw std::runtime_error(p.string() +
                              " is missing (set PPSBED_SOURCE_DIR to the ppsbed source tree)");
   return p.string();

@@ -28,7 +28,7 @@ struct RunArgs {
 // A path the system refuses, or a folder that holds a run (without --force), is bad input.
 void checkOutputFolder(const std::string& out, bool force) {
   ppsbed::core::input::checkPathLength(out, "--out");
-  if (std::filesystem::exists(out) && !force)
+  if (ppsbed::core::input::pathExists(out) && !force)
     throw ppsbed::cli::UsageError(out +
                                   ": output folder exists (use --force to replace its files)");
 }
@@ -41,7 +41,7 @@ ppsbed::scenarios::RunResult runWithStatus(const ppsbed::scenarios::Scenario& s,
   namespace sc = ppsbed::scenarios;
   namespace fs = std::filesystem;
   // Only a folder this run made or was allowed to replace gets a failure summary.
-  const bool ours = !fs::exists(o.out_dir) || o.force;
+  const bool ours = !ppsbed::core::input::pathExists(o.out_dir) || o.force;
   sc::clearStopRequest();
   sc::StopOnSignals signals;
   try {

@@ -64,6 +64,21 @@ TEST(PathLength, LongPathsAndNamesAreRefusedWithTheirLength) {
   EXPECT_NO_THROW(in::checkPathLength("/tmp/" + std::string(255, 'c'), "folder"));
 }
 
+// The sweep fuzzer's finding: std::filesystem::exists() throws filesystem_error ("File name
+// too long") for a name beyond the file system's 255 bytes; pathExists answers it as input.
+TEST(PathExists, ANameTooLongIsAnInputErrorNotAFilesystemError) {
+  std::ofstream(tmp("here.txt")) << "x";
+  EXPECT_TRUE(in::pathExists(tmp("here.txt").string()));
+  EXPECT_FALSE(in::pathExists(tmp("not_here.txt").string()));
+  EXPECT_FALSE(in::pathExists(tmp("here.txt/below").string())) << "a file is no folder";
+  const std::string m =
+      messageOf([&] { in::pathExists(tmp("scenarios" + std::string(300, 'a')).string()); });
+  EXPECT_NE(m.find("got a name of 309 bytes"), std::string::npos) << m;
+  EXPECT_THROW((void)std::filesystem::exists(tmp("scenarios" + std::string(300, 'a'))),
+               std::filesystem::filesystem_error)
+      << "the reason for pathExists";
+}
+
 TEST(SafeName, ConfinesNamesToOneFolderName) {
   for (const char* ok : {"static_reach", "valence", "a.b-c+d=e_1", "X"})
     EXPECT_TRUE(in::isSafeName(ok)) << ok;

@@ -216,6 +216,32 @@ TEST(LinkNames, GroupIntoParts) {
   EXPECT_FALSE(robotPartOfLink("something_else").has_value());
 }
 
+// A robot whose links do not follow the naming rule: its profile's `parts` assigns them; a
+// listed link's part wins over the rule's.
+TEST(LinkNames, AProfilesPartsAssignLinksTheRuleDoesNotKnow) {
+  core::kinematics::RobotModel robot;
+  for (const char* name : {"gripper_base", "l_hand", "base_plate"}) {
+    core::kinematics::Link l;
+    l.name = name;
+    core::kinematics::Geometry g;
+    g.type = core::kinematics::GeometryType::kBox;
+    g.size = Eigen::Vector3d(0.1, 0.1, 0.1);
+    l.collisions.push_back(g);
+    robot.links.push_back(l);
+  }
+  const auto by_rule = robotShapes(robot);
+  ASSERT_EQ(by_rule.size(), 1u) << "only l_hand follows the rule";
+  EXPECT_EQ(by_rule[0].part, RobotPart::kLeftHand);
+  const LinkParts parts = {{"gripper_base", RobotPart::kRightHand},
+                           {"l_hand", RobotPart::kLeftForearm}};
+  const auto shapes = robotShapes(robot, nullptr, parts);
+  ASSERT_EQ(shapes.size(), 2u) << "base_plate is in no part";
+  EXPECT_EQ(shapes[0].part, RobotPart::kRightHand);
+  EXPECT_EQ(shapes[0].link, 0);
+  EXPECT_EQ(shapes[1].part, RobotPart::kLeftForearm);
+  EXPECT_EQ(shapes[1].link, 1);
+}
+
 TEST(Probe, MinimumPerPartPairOverShapes) {
   // Two boxes on link 0 (l_hand) and one on link 1 (torso).
   std::vector<RobotShape> shapes;
