@@ -274,7 +274,9 @@ void expectPerceptionTargets(const std::string& scenario, const json& pe) {
       ASSERT_TRUE(pe[hand]["by_range"].contains(">=0.5")) << hand;
       EXPECT_LE(bin(hand, ">=0.5")["median"].get<double>(), 0.05) << hand;
     }
-    if (scenario == "circle") EXPECT_LE(bin(hand, ">=0.5")["dropout"].get<double>(), 0.2) << hand;
+    if (scenario == "circle") {
+      EXPECT_LE(bin(hand, ">=0.5")["dropout"].get<double>(), 0.2) << hand;
+    }
   }
   ASSERT_TRUE(pe["l_hand"]["by_range"].contains("0.3-0.5"));
   EXPECT_LE(bin("l_hand", "0.3-0.5")["median"].get<double>(), 0.10);
