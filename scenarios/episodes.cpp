@@ -17,7 +17,8 @@ EpisodeTracker::EpisodeTracker(std::vector<core::SkinPart> parts, double thresho
       leave_after_s_(leave_after_s),
       open_(parts_.size()),
       prev_cause_(parts_.size(), -1),
-      reshaped_(parts_.size()) {}
+      reshaped_(parts_.size()),
+      flipped_(parts_.size()) {}
 
 std::array<bool, 2 * core::control::kMaxVars> EpisodeTracker::boundFlips(
     std::size_t p, const core::control::ControlStep& control) {
@@ -49,8 +50,7 @@ void EpisodeTracker::update(double t, const core::PpsReading& pps,
                             const std::function<void(const Episode&)>& on_onset) {
   // Which of each followed part's own bounds (its control point's) changed between nominal
   // and reshaped since the last period.
-  std::vector<std::array<bool, 2 * core::control::kMaxVars>> flipped(parts_.size());
-  for (std::size_t p = 0; p < parts_.size(); ++p) flipped[p] = boundFlips(p, control);
+  for (std::size_t p = 0; p < parts_.size(); ++p) flipped_[p] = boundFlips(p, control);
   first_ = false;
   for (std::size_t p = 0; p < parts_.size(); ++p) {
     const core::SkinPart part = parts_[p];
@@ -74,7 +74,7 @@ void EpisodeTracker::update(double t, const core::PpsReading& pps,
       // A bound's flip belongs to this episode when its keypoint drives the part (now or in
       // the period before), not when another keypoint's approach does.
       if (r.cause == k || prev_cause_[p] == k)
-        for (std::size_t b = 0; b < flipped[p].size(); ++b) o.switches[b] += flipped[p][b];
+        for (std::size_t b = 0; b < flipped_[p].size(); ++b) o.switches[b] += flipped_[p][b];
       e.switches = *std::max_element(o.switches.begin(), o.switches.end());
       const double c = clearance(part, e.human);
       if (c < e.min_clearance) {

@@ -69,6 +69,8 @@ class EpisodeTracker {
   std::vector<int> prev_cause_;  // per followed part: its cause in the last period
   // Per followed part: which of its control point's bounds are reshaped.
   std::vector<std::array<bool, 2 * core::control::kMaxVars>> reshaped_;
+  // Per followed part: which of them flipped this period (kept: no allocation per period).
+  std::vector<std::array<bool, 2 * core::control::kMaxVars>> flipped_;
   bool first_ = true;
   std::vector<Episode> episodes_;
 };

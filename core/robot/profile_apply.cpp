@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/robot/profile_check.hpp"
+#include "core/robot/profile_frames.hpp"
 
 namespace ppsbed::core::robot {
 namespace {
@@ -65,19 +66,8 @@ void roleFrame(kin::RobotModel& m, const RobotProfile& p, const FrameSpec& f,
           "key '" + f.key + "': the URDF's link '" + role +
               "' has the name of this "
               "frame's role but is not the profile's frame (rename it or point the key at it)");
-  const int parent = world ? 0 : m.linkIndex(f.link);
-  kin::Joint j;
-  j.name = role + "_fixed_joint";
-  j.type = kin::JointType::kFixed;
-  j.parent_link = parent;
-  j.child_link = static_cast<int>(m.links.size());
-  j.X_PJ = world ? Eigen::Isometry3d(X_WR.inverse() * f.X_LF) : f.X_LF;
-  kin::Link l;
-  l.name = role;
-  l.parent_joint = static_cast<int>(m.joints.size());
-  m.links[parent].child_joints.push_back(l.parent_joint);
-  m.links.push_back(l);
-  m.joints.push_back(j);
+  addFixedLink(m, world ? 0 : m.linkIndex(f.link), role,
+               world ? Eigen::Isometry3d(X_WR.inverse() * f.X_LF) : f.X_LF);
 }
 
 }  // namespace

@@ -12,13 +12,20 @@ int frameLink(kin::RobotModel& m, const FrameSpec& f, const Eigen::Isometry3d& X
   if (!world && !f.has_offset) return m.linkIndex(f.link);
   const std::string name = "ppsbed:" + f.key;
   if (m.hasLink(name)) return m.linkIndex(name);
-  const int parent = world ? 0 : m.linkIndex(f.link);
+  return addFixedLink(m, world ? 0 : m.linkIndex(f.link), name,
+                      world ? Eigen::Isometry3d(X_WR.inverse() * f.X_LF) : f.X_LF);
+}
+
+}  // namespace
+
+int addFixedLink(kin::RobotModel& m, int parent, const std::string& name,
+                 const Eigen::Isometry3d& X_PJ) {
   kin::Joint j;
   j.name = name + "_fixed_joint";
   j.type = kin::JointType::kFixed;
   j.parent_link = parent;
   j.child_link = static_cast<int>(m.links.size());
-  j.X_PJ = world ? Eigen::Isometry3d(X_WR.inverse() * f.X_LF) : f.X_LF;
+  j.X_PJ = X_PJ;
   kin::Link l;
   l.name = name;
   l.parent_joint = static_cast<int>(m.joints.size());
@@ -27,8 +34,6 @@ int frameLink(kin::RobotModel& m, const FrameSpec& f, const Eigen::Isometry3d& X
   m.joints.push_back(j);
   return j.child_link;
 }
-
-}  // namespace
 
 ProfileFrames addProfileFrames(kin::RobotModel& model, const RobotProfile& p,
                                const Eigen::Isometry3d& X_WR) {

@@ -25,6 +25,11 @@ struct ProfileFrames {
   std::array<int, kNumSkinParts> skin{};  // core::SkinPart order
 };
 
+// Adds link `name` fixed to link `parent` at X_PJ (and its joint "<name>_fixed_joint");
+// returns the new link's index.
+int addFixedLink(kinematics::RobotModel& m, int parent, const std::string& name,
+                 const Eigen::Isometry3d& X_PJ);
+
 // Adds the frames with offsets as links (see above) and returns every frame's link. The
 // profile must fit the model (requireProfileFits).
 ProfileFrames addProfileFrames(kinematics::RobotModel& model, const RobotProfile& profile,

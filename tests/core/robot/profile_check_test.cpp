@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/core/robot/profile_test_util.hpp"
+
 namespace rob = ppsbed::core::robot;
 namespace kin = ppsbed::core::kinematics;
 namespace cfg = ppsbed::core::config;
@@ -13,23 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-kin::RobotModel icub() {
-  return kin::loadUrdfFile(PPSBED_SOURCE_DIR "/models/icub/icub_upper_body.urdf");
-}
-
-// The iCub profile with `replace` substituted for `find` in its text.
+using ppsbed::core::robot::testing_util::icub;
 rob::RobotProfile icubProfileWith(const std::string& find, const std::string& replace) {
-  std::ifstream in(rob::defaultProfileDir() + "/icub.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::size_t at = text.find(find);
-  EXPECT_NE(at, std::string::npos) << find;
-  if (at != std::string::npos) text.replace(at, find.size(), replace);
-  const fs::path p = fs::path(testing::TempDir()) / "profiles" / "edited.yaml";
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-  return rob::loadRobotProfile(p.string());
+  return ppsbed::core::robot::testing_util::icubProfileWith(find, replace, "profiles/edited.yaml");
 }
 
 bool has(const std::vector<std::string>& problems, const std::string& part) {

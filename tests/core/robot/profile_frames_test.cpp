@@ -8,6 +8,7 @@
 
 #include "core/kinematics/chain.hpp"
 #include "core/robot/profile_check.hpp"
+#include "tests/core/robot/profile_test_util.hpp"
 
 namespace rob = ppsbed::core::robot;
 namespace kin = ppsbed::core::kinematics;
@@ -15,22 +16,9 @@ namespace ctl = ppsbed::core::control;
 namespace fs = std::filesystem;
 
 namespace {
-kin::RobotModel icub() {
-  return kin::loadUrdfFile(PPSBED_SOURCE_DIR "/models/icub/icub_upper_body.urdf");
-}
-
+using ppsbed::core::robot::testing_util::icub;
 rob::RobotProfile profileWith(const std::string& find, const std::string& replace) {
-  std::ifstream in(rob::defaultProfileDir() + "/icub.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::size_t at = text.find(find);
-  EXPECT_NE(at, std::string::npos) << find;
-  if (at != std::string::npos) text.replace(at, find.size(), replace);
-  const fs::path p = fs::path(testing::TempDir()) / "frames" / "p.yaml";
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-  return rob::loadRobotProfile(p.string());
+  return ppsbed::core::robot::testing_util::icubProfileWith(find, replace, "frames/p.yaml");
 }
 
 Eigen::VectorXd someQ(const kin::RobotModel& m, double phase) {
