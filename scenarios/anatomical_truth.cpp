@@ -1,5 +1,7 @@
 #include "scenarios/anatomical_truth.hpp"
 
+#include "sim/render/ground_truth.hpp"
+
 namespace ppsbed::scenarios {
 
 namespace hu = sim::human;
@@ -42,6 +44,22 @@ std::array<Eigen::Vector3d, core::kNumKeypoints> AnatomicalTruth::scored(
     p[static_cast<int>(Keypoint::kRightHand)] = hand_centre_W[1];
   }
   return p;
+}
+
+std::array<bool, core::kNumKeypoints> whollyInView(const AnatomicalTruth& truth,
+                                                   const Eigen::Isometry3d& X_WC,
+                                                   const core::CameraIntrinsics& k,
+                                                   const core::Keypoints2D& truth2d) {
+  std::array<bool, core::kNumKeypoints> in_view{};
+  for (int i = 0; i < core::kNumKeypoints; ++i) in_view[i] = truth2d.points[i].valid;
+  for (int side = 0; side < 2; ++side) {
+    const int hand = static_cast<int>(side == 0 ? Keypoint::kLeftHand : Keypoint::kRightHand);
+    const std::array<Eigen::Vector3d, 2> extent = {truth.keypoints_W[hand], truth.hand_tip_W[side]};
+    // No depth: the ends are asked only to lie inside the image, not to be unoccluded.
+    for (const auto& p : sim::render::projectPoints(extent, X_WC, k, cv::Mat()))
+      in_view[hand] = in_view[hand] && p.in_image;
+  }
+  return in_view;
 }
 
 }  // namespace ppsbed::scenarios

@@ -20,6 +20,7 @@
 #include <array>
 
 #include "core/msg/body.hpp"
+#include "core/msg/messages.hpp"
 #include "core/perception/keypoints/landmarks.hpp"
 #include "sim/human/skeleton.hpp"
 
@@ -32,6 +33,15 @@ struct AnatomicalTruth {
   // The 13 points scored: keypoints_W with the hands at their centres for kCentre.
   std::array<Eigen::Vector3d, core::kNumKeypoints> scored(core::keypoints::HandPoint hand) const;
 };
+
+// Per keypoint, whether all of it is in the camera's image (X_WC, intrinsics k): a hand's wrist
+// centre and fingertip inside the image and its scored point visible in `truth2d`; any other
+// keypoint as `truth2d` has it. A hand whose centre is in view but whose fingers are already
+// out of the image is not wholly in view.
+std::array<bool, core::kNumKeypoints> whollyInView(const AnatomicalTruth& truth,
+                                                   const Eigen::Isometry3d& X_WC,
+                                                   const core::CameraIntrinsics& k,
+                                                   const core::Keypoints2D& truth2d);
 
 // The truth of a posed skeleton (forward kinematics already in `state`).
 AnatomicalTruth anatomicalTruth(const sim::human::SkeletonModel& model,

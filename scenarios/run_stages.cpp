@@ -49,7 +49,8 @@ namespace {
 void finishFrame(const RunModel& m, RunState& s, const FrameTruth& ft, Perceived out,
                  const core::Keypoints2D& kp2d) {
   s.log->perceptionErrors().add(out.skeleton, ft.truth, kp2d, ft.truth2d,
-                                ft.p_R_camera ? &*ft.p_R_camera : nullptr);
+                                ft.p_R_camera ? &*ft.p_R_camera : nullptr,
+                                ft.p_R_camera ? &ft.in_view : nullptr);
   if (m.video) {
     drawVideoFrame(ft, kp2d, s.stereo ? &s.stereo->disparity() : nullptr, m.pps.threshold,
                    s.video_frame);
@@ -120,14 +121,18 @@ FrameTruth frameTruth(const RunModel& m, const RunState& s, double t) {
     // Camera perception is scored against the rig's anatomy (anatomical_truth.hpp); the
     // oracle against the keypoints it perceives.
     std::array<Eigen::Vector3d, core::kNumKeypoints> truth_R = s.true_R;
+    std::optional<AnatomicalTruth> anatomy;
     if (m.scenario->perception != PerceptionMode::kOracle) {
-      const auto p_W =
-          anatomicalTruth(s.mannequin->skeleton(), s.mannequin->state()).scored(m.hand_point);
+      anatomy = anatomicalTruth(s.mannequin->skeleton(), s.mannequin->state());
+      const auto p_W = anatomy->scored(m.hand_point);
       for (int i = 0; i < core::kNumKeypoints; ++i) truth_R[i] = m.X_RW * p_W[i];
       ft.p_R_camera = s.X_RL[m.l_cam].translation();
     }
     ft.truth2d = sim::render::trueKeypoints2D(truth_R, s.X_RL[m.l_cam], m.scenario->camera,
                                               s.render_out.frame.depth_left, t);
+    if (anatomy)
+      ft.in_view = whollyInView(*anatomy, m.X_RW.inverse() * s.X_RL[m.l_cam], m.scenario->camera,
+                                ft.truth2d);
     for (int i = 0; i < core::kNumKeypoints; ++i)
       ft.truth.points[i] = {truth_R[i], ft.truth2d.points[i].valid};
   } else {

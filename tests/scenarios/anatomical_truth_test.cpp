@@ -73,5 +73,31 @@ TEST(AnatomicalTruth, DiffersFromTheOraclesSitesByTheAnnotationOffsets) {
   EXPECT_NEAR(rh.y(), -0.0019 * H, 1e-4);
 }
 
+// A hand is wholly in view when its wrist and fingertip project inside the image (camera at
+// the origin looking along +z, 320 x 240, f = 257.34 px: 1 m below the axis at 1 m is v =
+// 120 + 257 = 377 px, out of the image; 0.1 m is v = 146 px) and its scored point is visible.
+TEST(AnatomicalTruth, WhollyInViewAsksForTheHandsExtent) {
+  AnatomicalTruth t;
+  for (auto& p : t.keypoints_W) p = Eigen::Vector3d(0, 0, 1);
+  t.hand_tip_W[0] = Eigen::Vector3d(0, 0.1, 1);   // left hand: inside the image
+  t.hand_tip_W[1] = Eigen::Vector3d(0, 1.0, 1);   // right hand: fingers below the image
+  core::Keypoints2D truth2d;
+  for (auto& p : truth2d.points) p.valid = true;
+  truth2d.points[I(Keypoint::kRightElbow)].valid = false;  // others follow truth2d
+  const core::CameraIntrinsics k;
+  auto in_view = whollyInView(t, Eigen::Isometry3d::Identity(), k, truth2d);
+  EXPECT_TRUE(in_view[I(Keypoint::kLeftHand)]);
+  EXPECT_FALSE(in_view[I(Keypoint::kRightHand)]);
+  EXPECT_TRUE(in_view[I(Keypoint::kHead)]);
+  EXPECT_FALSE(in_view[I(Keypoint::kRightElbow)]);
+  // The scored point hidden (truth2d invalid): not in view, whatever its extent.
+  truth2d.points[I(Keypoint::kLeftHand)].valid = false;
+  EXPECT_FALSE(whollyInView(t, Eigen::Isometry3d::Identity(), k, truth2d)[I(Keypoint::kLeftHand)]);
+  // A wrist behind the camera is not in the image.
+  truth2d.points[I(Keypoint::kLeftHand)].valid = true;
+  t.keypoints_W[I(Keypoint::kLeftHand)] = Eigen::Vector3d(0, 0, -0.2);
+  EXPECT_FALSE(whollyInView(t, Eigen::Isometry3d::Identity(), k, truth2d)[I(Keypoint::kLeftHand)]);
+}
+
 }  // namespace
 }  // namespace ppsbed::scenarios

@@ -39,7 +39,8 @@ PerceptionErrorLog::PerceptionErrorLog(int expected_frames) {
 PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const Skeleton3D& truth,
                                              const Keypoints2D& estimate2d,
                                              const Keypoints2D& truth2d,
-                                             const Eigen::Vector3d* p_R_camera) {
+                                             const Eigen::Vector3d* p_R_camera,
+                                             const std::array<bool, kNumKeypoints>* wholly_in_view) {
   PerceptionErrorFrame f;
   f.t = estimate.t;
   ++frames_;
@@ -54,6 +55,8 @@ PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const S
         bin = &by_range_[k][r < kRangeEdges[0] ? 0 : r < kRangeEdges[1] ? 1 : 2];
         ++bin->true3d;
       }
+      const bool in_view = bin && wholly_in_view && (*wholly_in_view)[k];
+      if (in_view) ++bin->in_view;
       if (es.valid && es.p_R.allFinite()) {
         ++est3d_[k];
         f.error3d_m[k] = (es.p_R - tr.p_R).norm();
@@ -62,6 +65,7 @@ PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const S
           ++bin->est3d;
           bin->e3d.push_back(f.error3d_m[k]);
         }
+        if (in_view) ++bin->est_in_view;
       }
     }
     const Keypoint2D& t2 = truth2d.points[k];
@@ -95,6 +99,10 @@ KeypointErrorSummary PerceptionErrorLog::summary(Keypoint key) const {
     out.frames_true = in.true3d;
     out.frames_estimated = in.est3d;
     out.dropout_rate = in.true3d ? 1.0 - static_cast<double>(in.est3d) / in.true3d : 0.0;
+    out.frames_in_view = in.in_view;
+    out.estimated_in_view = in.est_in_view;
+    out.dropout_in_view =
+        in.in_view ? 1.0 - static_cast<double>(in.est_in_view) / in.in_view : 0.0;
     out.error3d_m = computeStats(in.e3d);
   }
   return s;

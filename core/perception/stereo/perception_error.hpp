@@ -34,6 +34,11 @@ inline constexpr std::array<const char*, kNumRangeBins> kRangeBinNames = {"<0.3"
 struct RangeErrorSummary {
   int frames_true = 0, frames_estimated = 0;
   double dropout_rate = 0.0;
+  // Over the frames whose keypoint is wholly in view (add()'s `wholly_in_view`; for a hand:
+  // its wrist and its fingertip inside the image too), which sets a miss of the network
+  // apart from a hand that is leaving the image.
+  int frames_in_view = 0, estimated_in_view = 0;
+  double dropout_in_view = 0.0;
   ErrorStats error3d_m;
 };
 
@@ -53,10 +58,13 @@ class PerceptionErrorLog {
   explicit PerceptionErrorLog(int expected_frames = 0);
   // One frame: the estimates and the truth (a true keypoint with valid = false does not
   // exist this frame, e.g. outside the image or occluded, and counts for nothing).
-  // With `p_R_camera` (the camera's centre) the samples are also binned by range.
+  // With `p_R_camera` (the camera's centre) the samples are also binned by range, and with
+  // `wholly_in_view` (per keypoint: all of it inside the image) each bin also counts the
+  // dropout over the frames where that is true.
   PerceptionErrorFrame add(const Skeleton3D& estimate, const Skeleton3D& truth,
                            const Keypoints2D& estimate2d, const Keypoints2D& truth2d,
-                           const Eigen::Vector3d* p_R_camera = nullptr);
+                           const Eigen::Vector3d* p_R_camera = nullptr,
+                           const std::array<bool, kNumKeypoints>* wholly_in_view = nullptr);
   int frames() const { return frames_; }
   KeypointErrorSummary summary(Keypoint k) const;
   // The 3D errors of every keypoint together.
@@ -68,6 +76,7 @@ class PerceptionErrorLog {
   std::array<std::vector<double>, kNumKeypoints> e3d_, e2d_;
   struct RangeBin {
     int true3d = 0, est3d = 0;
+    int in_view = 0, est_in_view = 0;
     std::vector<double> e3d;
   };
   std::array<std::array<RangeBin, kNumRangeBins>, kNumKeypoints> by_range_;

@@ -94,3 +94,34 @@ TEST(PerceptionError, ByRangeAndPooled) {
   plain.add(est, truth, est2, truth2);
   EXPECT_EQ(plain.summary(Keypoint::kHead).by_range[2].frames_true, 0);
 }
+
+// The dropout over the frames where the keypoint is wholly in view: of four frames at 0.8 m,
+// two with the hand wholly in view (one of them missed) and two leaving the image (both
+// missed): dropout 3/4 over all, 1/2 in view.
+TEST(PerceptionError, DropoutWhollyInView) {
+  st::PerceptionErrorLog log;
+  const Eigen::Vector3d camera(0, 0, 0);
+  ppsbed::core::Skeleton3D est, truth;
+  ppsbed::core::Keypoints2D est2, truth2;
+  const int hand = static_cast<int>(Keypoint::kRightHand);
+  const std::array<bool, 4> in_view = {true, true, false, false}, seen = {true, false, false, false};
+  for (int f = 0; f < 4; ++f) {
+    std::array<bool, ppsbed::core::kNumKeypoints> mask{};
+    mask[hand] = in_view[f];
+    truth.points[hand] = {Eigen::Vector3d(0.8, 0, 0), true};
+    est.points[hand] = {Eigen::Vector3d(0.8, 0.01, 0), seen[f]};
+    log.add(est, truth, est2, truth2, &camera, &mask);
+  }
+  const auto summary = log.summary(Keypoint::kRightHand);
+  const auto& bin = summary.by_range[2];
+  EXPECT_EQ(bin.frames_true, 4);
+  EXPECT_NEAR(bin.dropout_rate, 0.75, 1e-12);
+  EXPECT_EQ(bin.frames_in_view, 2);
+  EXPECT_EQ(bin.estimated_in_view, 1);
+  EXPECT_NEAR(bin.dropout_in_view, 0.5, 1e-12);
+  // Without the mask no frame counts as in view (and the dropout in view is 0, not NaN).
+  st::PerceptionErrorLog plain;
+  plain.add(est, truth, est2, truth2, &camera);
+  EXPECT_EQ(plain.summary(Keypoint::kRightHand).by_range[2].frames_in_view, 0);
+  EXPECT_EQ(plain.summary(Keypoint::kRightHand).by_range[2].dropout_in_view, 0.0);
+}
