@@ -438,7 +438,8 @@ nlohmann::ordered_json RunLog::perceptionJson() const {
                                                             {"frames", r.frames_true}};
       // A hand's dropout over the frames it is wholly in view (its fingers inside the image
       // too): a hand leaving the image apart from the network's misses.
-      if (k == static_cast<int>(Keypoint::kLeftHand) || k == static_cast<int>(Keypoint::kRightHand)) {
+      if (k == static_cast<int>(Keypoint::kLeftHand) ||
+          k == static_cast<int>(Keypoint::kRightHand)) {
         auto& bin = entry["by_range"][core::stereo::kRangeBinNames[b]];
         bin["dropout_in_view"] = round9(r.dropout_in_view);
         bin["frames_in_view"] = r.frames_in_view;

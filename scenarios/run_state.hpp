@@ -56,7 +56,7 @@ struct FrameTruth {
   core::Keypoints2D truth2d;
   cv::Mat left, depth, outside;  // outside: the video's outside view (video_frame.hpp)
   std::array<std::pair<double, bool>, core::kNumSkinParts> pps_bars{};
-  std::optional<Eigen::Vector3d> p_R_camera;  // camera perception: the left eye, for ranges
+  std::optional<Eigen::Vector3d> p_R_camera;        // camera perception: the left eye, for ranges
   std::array<bool, core::kNumKeypoints> in_view{};  // camera perception: whollyInView()
 };
 

@@ -79,8 +79,8 @@ TEST(AnatomicalTruth, DiffersFromTheOraclesSitesByTheAnnotationOffsets) {
 TEST(AnatomicalTruth, WhollyInViewAsksForTheHandsExtent) {
   AnatomicalTruth t;
   for (auto& p : t.keypoints_W) p = Eigen::Vector3d(0, 0, 1);
-  t.hand_tip_W[0] = Eigen::Vector3d(0, 0.1, 1);   // left hand: inside the image
-  t.hand_tip_W[1] = Eigen::Vector3d(0, 1.0, 1);   // right hand: fingers below the image
+  t.hand_tip_W[0] = Eigen::Vector3d(0, 0.1, 1);  // left hand: inside the image
+  t.hand_tip_W[1] = Eigen::Vector3d(0, 1.0, 1);  // right hand: fingers below the image
   core::Keypoints2D truth2d;
   for (auto& p : truth2d.points) p.valid = true;
   truth2d.points[I(Keypoint::kRightElbow)].valid = false;  // others follow truth2d

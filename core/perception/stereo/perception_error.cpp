@@ -36,11 +36,10 @@ PerceptionErrorLog::PerceptionErrorLog(int expected_frames) {
   }
 }
 
-PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const Skeleton3D& truth,
-                                             const Keypoints2D& estimate2d,
-                                             const Keypoints2D& truth2d,
-                                             const Eigen::Vector3d* p_R_camera,
-                                             const std::array<bool, kNumKeypoints>* wholly_in_view) {
+PerceptionErrorFrame PerceptionErrorLog::add(
+    const Skeleton3D& estimate, const Skeleton3D& truth, const Keypoints2D& estimate2d,
+    const Keypoints2D& truth2d, const Eigen::Vector3d* p_R_camera,
+    const std::array<bool, kNumKeypoints>* wholly_in_view) {
   PerceptionErrorFrame f;
   f.t = estimate.t;
   ++frames_;
@@ -101,8 +100,7 @@ KeypointErrorSummary PerceptionErrorLog::summary(Keypoint key) const {
     out.dropout_rate = in.true3d ? 1.0 - static_cast<double>(in.est3d) / in.true3d : 0.0;
     out.frames_in_view = in.in_view;
     out.estimated_in_view = in.est_in_view;
-    out.dropout_in_view =
-        in.in_view ? 1.0 - static_cast<double>(in.est_in_view) / in.in_view : 0.0;
+    out.dropout_in_view = in.in_view ? 1.0 - static_cast<double>(in.est_in_view) / in.in_view : 0.0;
     out.error3d_m = computeStats(in.e3d);
   }
   return s;

@@ -104,7 +104,8 @@ TEST(PerceptionError, DropoutWhollyInView) {
   ppsbed::core::Skeleton3D est, truth;
   ppsbed::core::Keypoints2D est2, truth2;
   const int hand = static_cast<int>(Keypoint::kRightHand);
-  const std::array<bool, 4> in_view = {true, true, false, false}, seen = {true, false, false, false};
+  const std::array<bool, 4> in_view = {true, true, false, false},
+                            seen = {true, false, false, false};
   for (int f = 0; f < 4; ++f) {
     std::array<bool, ppsbed::core::kNumKeypoints> mask{};
     mask[hand] = in_view[f];
