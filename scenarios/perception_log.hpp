@@ -3,7 +3,8 @@
 // that a wrong keypoint passed to the PPS can be traced to its cause. One row per camera
 // frame and keypoint (runs with camera perception only; oracle runs write no such file):
 //
-//   t, keypoint, visible (the truth is in the left image and not hidden), range_m (true
+//   t, keypoint, visible (the truth is in the left image and not hidden), in_view (all of it
+//   in the image: a hand's wrist and fingertip too, anatomical_truth.hpp), range_m (true
 //   distance from the left eye), true_{x,y,z} (the rig's anatomy, R), true_u, true_v (its
 //   pixel in the left original image), conf, u, v (the
 //   network's keypoint, left original image, px; empty when not valid), samples (valid
@@ -33,6 +34,7 @@ struct PerceptionLogFrame {
   const core::Keypoints2D* keypoints = nullptr;       // the network's
   const core::stereo::FrameReport* report = nullptr;  // with the measurement before the gate
   const core::Skeleton3D* output = nullptr;           // filtered: what the PPS gets
+  const std::array<bool, core::kNumKeypoints>* in_view = nullptr;  // whollyInView(); null: visible
   std::optional<Eigen::Vector3d> p_R_camera;
 };
 

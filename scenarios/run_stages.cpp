@@ -80,7 +80,7 @@ void landFrame(const RunModel& m, RunState& s) {
   if (s.perception_log) {
     const FrameTruth& ft = s.in_flight;
     s.perception_log->add({r.t, &ft.truth, &ft.truth2d, &r.keypoints.keypoints, &r.report,
-                           &r.skeleton, ft.p_R_camera});
+                           &r.skeleton, &ft.in_view, ft.p_R_camera});
   }
   Perceived out;
   out.t = r.t;

@@ -52,7 +52,10 @@ TEST(PerceptionLog, EachKeypointGetsItsDecisionAndTheErrorOfWhatWasPassed) {
   report.keypoint_status[I(Keypoint::kRightKnee)] = st::KeypointStatus::kLost;
   {
     PerceptionLog log((dir / "perception.csv").string());
-    log.add({0.5, &truth, &truth2d, &kp, &report, &out, Eigen::Vector3d(0, 0, 0)});
+    std::array<bool, core::kNumKeypoints> in_view;
+    in_view.fill(true);
+    in_view[I(Keypoint::kLeftHand)] = false;  // its fingers out of the image
+    log.add({0.5, &truth, &truth2d, &kp, &report, &out, &in_view, Eigen::Vector3d(0, 0, 0)});
     log.commit();
   }
   const auto rows = readCsv(dir / "perception.csv");
@@ -69,6 +72,10 @@ TEST(PerceptionLog, EachKeypointGetsItsDecisionAndTheErrorOfWhatWasPassed) {
   EXPECT_EQ(head[col("range_m")], "1.0000");
   EXPECT_NEAR(std::stod(head[col("error_m")]), 0.03, 1e-4);
   const auto& hand = rows[1 + I(Keypoint::kLeftHand)];
+  EXPECT_EQ(head[col("visible")], "1");
+  EXPECT_EQ(head[col("in_view")], "1");
+  EXPECT_EQ(hand[col("visible")], "1");
+  EXPECT_EQ(hand[col("in_view")], "0");
   EXPECT_EQ(hand[col("decision")], "background");
   EXPECT_EQ(hand[col("status")], "held");
   EXPECT_EQ(hand[col("meas_range_m")], "3.0000");

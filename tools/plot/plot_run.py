@@ -19,6 +19,10 @@ writes, in DIR (default RUN_DIR/figures):
                            ISO/TS 15066 protective separation distance S_p and margin
   overview.png             the paper's layout: two distance-activation panels, the two
                            joints whose bounds shrank most, the end-effector error
+  perception.png           (runs with camera perception: perception.csv) per hand and the
+                           head: the 3D error of what the PPS got (measured or held), the
+                           frames it was in view but nothing was passed (missed) and those it
+                           was only partly in the image, and the true range from the eye
 
 Exit status 2 on bad input (not a run folder, no rows), 3 if matplotlib is missing.
 """
@@ -445,8 +449,79 @@ def fig_overview(run):
     return fig
 
 
+PERCEPTION_KEYPOINTS = ["l_hand", "r_hand", "head"]
+
+
+def read_perception(run):
+    """perception.csv's rows of the plotted keypoints: {keypoint: {column: array}}."""
+    path = os.path.join(run.dir, "perception.csv")
+    if not os.path.exists(path):
+        raise BadInput("%s: no perception.csv (only runs with camera perception write it)" % run.dir)
+    cols = read_csv(path)
+    for need in ("t", "keypoint", "visible", "in_view", "range_m", "status", "error_m"):
+        if need not in cols:
+            raise BadInput("%s: no column '%s'" % (path, need))
+    kp = np.array(cols["keypoint"], dtype=object)
+    out = {}
+    for k in PERCEPTION_KEYPOINTS:
+        sel = kp == k
+        out[k] = {c: (np.array(cols[c], dtype=object)[sel] if c == "status" else numeric(cols, c)[sel])
+                  for c in ("t", "visible", "in_view", "range_m", "status", "error_m")}
+    return out
+
+
+def perception_panel(ax, k, p):
+    t = p["t"]
+    dt = np.median(np.diff(t)) if t.size > 1 else 1.0 / 30
+    visible, in_view = p["visible"] == 1, p["in_view"] == 1
+    passed = np.isfinite(p["error_m"])
+    edges = np.append(t, t[-1] + dt) if t.size else t
+    # The frame classes as full-height bands (one frame wide each).
+    for mask, colour, label in ((visible & in_view & ~passed, "#f4b6b6", "in view, nothing passed (missed)"),
+                                (visible & ~in_view, "#dddddd", "partly outside the image")):
+        if mask.any():
+            ax.fill_between(edges, 0, 1, where=np.append(mask, False), step="post", color=colour, lw=0,
+                            transform=ax.get_xaxis_transform(), label=label)
+    for status, colour in (("measured", "black"), ("held", "tab:orange")):
+        sel = passed & (p["status"] == status)
+        ax.plot(t[sel], p["error_m"][sel], ".", ms=3, color=colour, label="3D error, %s" % status)
+    ax.set_ylabel("%s error (m)" % k.replace("_", " "))
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    n_vis, n_in = int(visible.sum()), int((visible & in_view).sum())
+    e = p["error_m"][passed & visible]
+    text = "visible %d frames: median %s, dropout %s; wholly in view %d: dropout %s" % (
+        n_vis, "%.3f m" % np.median(e) if e.size else "–",
+        "%.0f %%" % (100.0 * (1 - (passed & visible).sum() / n_vis)) if n_vis else "–", n_in,
+        "%.0f %%" % (100.0 * (1 - (passed & visible & in_view).sum() / n_in)) if n_in else "–")
+    ax.set_title(text, fontsize=8, loc="left")
+    ax2 = ax.twinx()
+    r = np.where(visible, p["range_m"], np.nan)
+    ax2.plot(t, r, color="tab:gray", lw=0.9, label="true range from the left eye (when visible)")
+    ax2.set_ylabel("range (m)", color="tab:gray")
+    ax2.set_ylim(bottom=0)
+    return ax2
+
+
+def fig_perception(run):
+    data = read_perception(run)
+    fig, axes = plt.subplots(len(PERCEPTION_KEYPOINTS), 1, figsize=(12, 2.6 * len(PERCEPTION_KEYPOINTS) + 0.6),
+                             sharex=True)
+    for i, k in enumerate(PERCEPTION_KEYPOINTS):
+        ax2 = perception_panel(axes[i], k, data[k])
+        if i == 0:
+            h1, l1 = axes[i].get_legend_handles_labels()
+            h2, l2 = ax2.get_legend_handles_labels()
+            axes[i].legend(h1 + h2, l1 + l2, loc="upper left", bbox_to_anchor=(1.07, 1.0), fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    fig.suptitle(run.title("perception: the error of what the PPS got, against the rig's anatomy"), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
 MAKERS = {"distance_activation": fig_distance_activation, "joint_velocities": fig_joint_velocities,
-          "ee_error": fig_ee_error, "clearance": fig_clearance, "overview": fig_overview}
+          "ee_error": fig_ee_error, "clearance": fig_clearance, "overview": fig_overview,
+          "perception": fig_perception}
 
 
 def main(argv):
@@ -461,8 +536,11 @@ def main(argv):
         names = a.only or FIGURES
         for n in names:
             if n not in MAKERS:
-                raise BadInput("unknown figure '%s' (one of: %s)" % (n, ", ".join(FIGURES)))
+                raise BadInput("unknown figure '%s' (one of: %s)" % (n, ", ".join(MAKERS)))
         run = Run(a.run_dir)
+        # Every figure by default, the perception figure where the run has perception.csv.
+        if not a.only and os.path.exists(os.path.join(a.run_dir, "perception.csv")):
+            names = FIGURES + ["perception"]
         for need in ("ee_error", "q_" + (run.arm_joints[0] if run.arm_joints else "")):
             if not run.has(need):
                 raise BadInput("%s/timeseries.csv: no column '%s'" % (a.run_dir, need))

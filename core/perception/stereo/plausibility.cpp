@@ -165,8 +165,16 @@ bool PlausibilityGate::reachOk(std::initializer_list<Limb> limbs, const Eigen::V
   return (a - c).norm() <= reach + params_.limb_tolerance_m;
 }
 
+double PlausibilityGate::moved(const Skeleton3D& raw, int k) const {
+  const Track& tr = tracks_[k];
+  return tr.has_ref ? (raw.points[k].p_R - tr.p_R).norm() : 0.0;
+}
+
 // The largest subset of the trunk points whose limbs all pass (among equals, the one whose
-// lengths deviate least); the others go. When no two points agree, none is kept.
+// lengths deviate least and whose points moved least from where they were last accepted);
+// the others go. When no two points agree, none is kept. The movement decides between a
+// head and a shoulder that disagree: a trunk does not jump, and the point that did — by the
+// depth of the person's own arm crossing in front of it — is the wrong one.
 void PlausibilityGate::checkTrunk(Skeleton3D& raw, std::array<int, kNumKeypoints>& reason,
                                   std::array<bool, kNumKeypoints>& anchored) const {
   const auto bit = [](Keypoint k) {
@@ -177,6 +185,7 @@ void PlausibilityGate::checkTrunk(Skeleton3D& raw, std::array<int, kNumKeypoints
     if (raw.points[idx(k)].valid && reason[idx(k)] == kNone) present |= bit(k);
   int best = 0, best_size = 0;
   double best_cost = 0.0;
+  const double jump_scale = std::max(params_.trunk_tolerance_m, 1e-3);  // m per unit of cost
   for (int mask = present; mask > 0; mask = (mask - 1) & present) {
     const int size = std::popcount(static_cast<unsigned>(mask));
     if (size < best_size) continue;
@@ -191,6 +200,8 @@ void PlausibilityGate::checkTrunk(Skeleton3D& raw, std::array<int, kNumKeypoints
       cost += deviation;
     }
     if (!ok) continue;
+    for (Keypoint k : kTrunk)
+      if (mask & bit(k)) cost += moved(raw, idx(k)) / jump_scale;
     if (size > best_size || cost < best_cost) {
       best = mask;
       best_size = size;
@@ -236,11 +247,23 @@ void PlausibilityGate::checkLimbs(Skeleton3D& raw, std::array<int, kNumKeypoints
       if (!ok) fail(mid);
     }
     if (!present(end)) continue;
+    // Without the parent: no farther from the grandparent (or the twin) than the limbs between.
+    const auto byReach = [&] {
+      return present(root)   ? reachOk({upper, lower}, p(root), p(end))
+             : present(twin) ? reachOk({width, upper, lower}, p(twin), p(end))
+                             : true;
+    };
     weak[idx(end)] = !present(mid);
-    const bool ok = present(mid)    ? limbOk(lower, p(mid), p(end), &hold[idx(end)])
-                    : present(root) ? reachOk({upper, lower}, p(root), p(end))
-                    : present(twin) ? reachOk({width, upper, lower}, p(twin), p(end))
-                                    : true;
+    bool ok = present(mid) ? limbOk(lower, p(mid), p(end), &hold[idx(end)]) : byReach();
+    // An elbow its shoulder does not hold and a hand that disagree with it: the one that
+    // moved more since it was last accepted goes (a weak elbow that took the depth of
+    // something in front of it does not veto its hand).
+    if (!ok && weak[idx(mid)] && moved(raw, idx(mid)) > moved(raw, idx(end))) {
+      fail(mid);
+      weak[idx(end)] = true;
+      hold[idx(end)] = std::numeric_limits<double>::infinity();
+      ok = byReach();
+    }
     if (!ok) fail(end);
   }
 }
@@ -421,6 +444,11 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
     if (reason[k] != kNone) {
       ++counts.dropped[reason[k]][k];
       raw.points[k].valid = false;
+      // A trunk point outvoted by the others is rejected, not missing: its reference stays
+      // until it is anchored again (checkSpeed), so the jump keeps counting against it.
+      if (reason[k] == static_cast<int>(Implausible::kLimbLength) && tracks_[k].has_ref &&
+          std::find(kTrunk.begin(), kTrunk.end(), static_cast<Keypoint>(k)) != kTrunk.end())
+        ++tracks_[k].rejections;
       continue;
     }
     Track& tr = tracks_[k];

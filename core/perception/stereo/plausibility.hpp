@@ -24,10 +24,16 @@
 //                  the stereo's depth noise at the limb's farther end, z² σ_d / (f' b). Checked
 //                  from the trunk outwards: of the trunk points (head, shoulders, hips; limbs
 //                  shoulder width, shoulder–hip, hip width, nose–shoulder) the largest subset whose
-//                  limbs all pass is kept (among equals, the one that deviates least; when no two
-//                  agree, none), then upper arm, forearm, thigh, shin against the accepted parent —
-//                  or, when the parent is missing, no farther from the grandparent (or, without it,
-//                  the twin shoulder or hip) than the limbs between stretched out.
+//                  limbs all pass is kept (among equals, the one that deviates least from these
+//                  lengths and whose points moved least from their last accepted positions, in
+//                  units of trunk_tolerance_m: a shoulder that jumped by the depth of an arm
+//                  crossing in front of it loses to the head it disagrees with; when no two
+//                  agree, none; a trunk point so outvoted keeps its reference), then upper
+//                  arm, forearm, thigh, shin against the accepted parent — or, when the parent
+//                  is missing, no farther from the grandparent (or, without it, the twin
+//                  shoulder or hip) than the limbs between stretched out. An elbow (knee)
+//                  its shoulder (hip) does not hold and a hand (ankle) that disagree with it:
+//                  the one that moved more since it was last accepted goes.
 //   speed          it moved from its last accepted position faster than a human part can:
 //                  |Δp| > max_speed · Δt + speed_margin_m. The reference expires after
 //                  `reacquire_s` without an accepted measurement, or after
@@ -163,6 +169,8 @@ class PlausibilityGate {
               double* deviation = nullptr) const;
   bool reachOk(std::initializer_list<Limb> limbs, const Eigen::Vector3d& a,
                const Eigen::Vector3d& c) const;
+  // How far keypoint k moved from its last accepted position (0 without a reference).
+  double moved(const Skeleton3D& raw, int k) const;
   void checkDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
                   std::array<int, kNumKeypoints>& reason) const;
   void checkTrunk(Skeleton3D& raw, std::array<int, kNumKeypoints>& reason,

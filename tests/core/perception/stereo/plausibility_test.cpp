@@ -370,3 +370,51 @@ TEST(Plausibility, ALoneKeypointThatJumpedIsNotReacquiredUntilItIsHeld) {
     }
   }
 }
+
+// The person's own arm crosses in front of its left shoulder (the hips out of view): the
+// shoulder takes the arm's depth, 0.28 m from where it was, at the width of this person's
+// shoulders from the right one (0.333 m, learned 0.34) but 0.17 m from the nose (learned
+// 0.28 m: fails). The nose, 3 cm off its own length to the right shoulder, deviates more from
+// the learned lengths than the wrong shoulder does — by lengths alone the head would go, as
+// in hand_vs_head at 3.6-5.3 s. It moved 3 cm since the last frame, the shoulder 0.28 m: the
+// shoulder goes, for the whole second the arm stays in front of it (its reference is kept
+// while it is outvoted), and comes back when the arm has gone.
+TEST(Plausibility, AShoulderThatJumpedLosesToTheHeadItDisagreesWith) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  double time = learn(gate, rig, params.learn_samples, counts);
+  const auto truth = personInCamera();
+  auto p = truth;
+  const Eigen::Vector3d R = p[I(Keypoint::kRightShoulder)];
+  const Eigen::Vector3d wrong_shoulder(0.05, -0.15, 1.30);
+  p[I(Keypoint::kLeftShoulder)] = wrong_shoulder;
+  const Eigen::Vector3d head = p[I(Keypoint::kHead)];
+  p[I(Keypoint::kHead)] = head + 0.03 * (head - R).normalized();
+  ASSERT_NEAR((wrong_shoulder - R).norm(), 0.333, 1e-3);
+  ASSERT_NEAR((wrong_shoulder - p[I(Keypoint::kHead)]).norm(), 0.17, 0.01);
+  for (int i = 0; i < 30; ++i) {
+    Frame f = frameOf(rig, p, time);
+    f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
+    const st::PlausibilityCounts before = counts;
+    gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+    ASSERT_TRUE(f.raw.points[I(Keypoint::kHead)].valid) << "frame " << i;
+    ASSERT_TRUE(f.raw.points[I(Keypoint::kRightShoulder)].valid) << "frame " << i;
+    ASSERT_FALSE(f.raw.points[I(Keypoint::kLeftShoulder)].valid) << "frame " << i;
+    EXPECT_EQ(
+        counts.dropped[static_cast<int>(st::Implausible::kLimbLength)][I(Keypoint::kLeftShoulder)] -
+            before.dropped[static_cast<int>(st::Implausible::kLimbLength)]
+                          [I(Keypoint::kLeftShoulder)],
+        1)
+        << "frame " << i;
+    time += kDt;
+  }
+  // The arm gone: the shoulder is back where it was and agrees with both.
+  p[I(Keypoint::kLeftShoulder)] = truth[I(Keypoint::kLeftShoulder)];
+  Frame f = frameOf(rig, p, time);
+  f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
+  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+  for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder, Keypoint::kRightShoulder})
+    EXPECT_TRUE(f.raw.points[I(k)].valid) << ppsbed::core::kKeypointNames[I(k)];
+}

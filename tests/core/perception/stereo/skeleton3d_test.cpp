@@ -304,10 +304,11 @@ TEST(SkeletonFilter, TheilSenFollowsSteadyMotionWithoutTheMediansLag) {
       f.update(measured(t, i == 14 ? Eigen::Vector3d(-3.0, 0.0, 0.0) : truth), out, status);
       if (i < 9) continue;
       const double err = (out.points[0].p_R - truth).norm();
-      if (temporal == st::Skeleton3DParams::Temporal::kTheilSen)
+      if (temporal == st::Skeleton3DParams::Temporal::kTheilSen) {
         EXPECT_LT(err, 1e-9) << i;
-      else if (i < 14 || i > 14 + 8)
+      } else if (i < 14 || i > 14 + 8) {
         EXPECT_NEAR(err, 4.0 / 30.0 * v.norm(), 1e-9) << i;
+      }
     }
   }
 }
