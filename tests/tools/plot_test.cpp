@@ -53,6 +53,8 @@ TEST(Plot, EveryFigureIsAValidNonTrivialPng) {
   const auto r = runPpsbed({"plot", (dir / "run").string()});
   ASSERT_EQ(r.code, 0) << r.output;
   for (const auto& f : kFigures) expectNonTrivialPng(dir / "run" / "figures" / (f + ".png"));
+  // An oracle run writes no perception.csv, so no perception figure.
+  EXPECT_FALSE(fs::exists(dir / "run" / "figures" / "perception.png"));
   // --out and --only: one figure elsewhere.
   const auto one = runPpsbed({"plot", (dir / "run").string(), "--out", (dir / "elsewhere").string(),
                               "--only", "ee_error"});
@@ -154,4 +156,63 @@ TEST(Plot, TheErrorCurveIsWhereItsNumbersPutIt) {
   const double h1 = axis - levels[0], h3 = axis - levels[1], h5 = axis - levels[2];
   EXPECT_NEAR(h3 / h1, 3.0, 0.25) << h1 << " " << h3 << " " << h5;
   EXPECT_NEAR(h5 / h1, 5.0, 0.4) << h1 << " " << h3 << " " << h5;
+}
+
+// A made-up camera run: the left hand passed with a 0.05 m error for 3 s, then in view but
+// missed for 3 s, then partly outside the image for 3 s. perception.png shows the two bands
+// (missed: #f4b6b6, partly outside: #dddddd) side by side, each a third of the time axis,
+// in the left hand's panel; an oracle run (no perception.csv) asked for it is exit 2.
+TEST(Plot, ThePerceptionFigureShowsWhereTheHandWasMissed) {
+  const fs::path dir = freshDir("plot_perception") / "run";
+  fs::create_directories(dir);
+  std::ofstream(dir / "config.yaml") << "name: synthetic\n";
+  {
+    std::ofstream ts(dir / "timeseries.csv");
+    ts << "t,q_l_shoulder_pitch,ee_error\n";
+    for (int i = 0; i <= 450; ++i) ts << 0.02 * i << ",0,0.01\n";
+    std::ofstream pc(dir / "perception.csv");
+    pc << "t,keypoint,visible,in_view,range_m,status,error_m\n";
+    for (int i = 0; i < 270; ++i) {
+      const double t = i / 30.0;
+      const int phase = i / 90;  // 0 passed, 1 missed in view, 2 partly outside the image
+      pc << t << ",l_hand,1," << (phase == 2 ? 0 : 1) << ",0.8,"
+         << (phase == 0 ? "measured,0.05" : "lost,") << "\n";
+      pc << t << ",head,1,1,0.5,measured,0.02\n";
+      pc << t << ",r_hand,0,0,1.1,lost,\n";
+    }
+  }
+  const auto r = runPpsbed({"plot", dir.string(), "--only", "perception", "--dpi", "100"});
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path png = dir / "figures" / "perception.png";
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty()) << png;
+  EXPECT_GE(img.cols, 800);
+  // Along a row through the left hand's panel (the top third of the figure), the columns of
+  // each band colour.
+  const auto columns = [&](int y, cv::Vec3b bgr) {
+    std::pair<int, int> span{img.cols, -1};
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b c = img.at<cv::Vec3b>(y, x);
+      if (std::abs(c[0] - bgr[0]) <= 3 && std::abs(c[1] - bgr[1]) <= 3 &&
+          std::abs(c[2] - bgr[2]) <= 3)
+        span = {std::min(span.first, x), std::max(span.second, x)};
+    }
+    return span;
+  };
+  int row = -1;
+  for (int y = img.rows / 12; y < img.rows / 3 && row < 0; ++y)
+    if (columns(y, {182, 182, 244}).second > 0 && columns(y, {221, 221, 221}).second > 0) row = y;
+  ASSERT_GE(row, 0) << "no row crosses both bands in the left hand's panel";
+  const auto missed = columns(row, {182, 182, 244}), outside = columns(row, {221, 221, 221});
+  const int w_missed = missed.second - missed.first, w_outside = outside.second - outside.first;
+  EXPECT_GT(w_missed, 100);
+  EXPECT_NEAR(w_outside, w_missed, 6);
+  EXPECT_NEAR(outside.first, missed.second, 4);  // the second band follows the first
+  // The passed third lies before both: the missed band starts about one band width in.
+  EXPECT_GT(missed.first, w_missed * 3 / 4);
+  // Asked for on a run without perception.csv: one line, exit 2.
+  fs::remove(dir / "perception.csv");
+  const auto none = runPpsbed({"plot", dir.string(), "--only", "perception"});
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_TRUE(contains(none.output, "no perception.csv")) << none.output;
 }

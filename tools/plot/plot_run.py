@@ -486,7 +486,9 @@ def perception_panel(ax, k, p):
         sel = passed & (p["status"] == status)
         ax.plot(t[sel], p["error_m"][sel], ".", ms=3, color=colour, label="3D error, %s" % status)
     ax.set_ylabel("%s error (m)" % k.replace("_", " "))
-    ax.set_ylim(bottom=0)
+    err = p["error_m"][passed]
+    # The bands span the axes' height whatever the limits; the errors set the scale.
+    ax.set_ylim(0, max(0.1, 1.15 * float(np.max(err))) if err.size else 0.1)
     ax.grid(alpha=0.3)
     n_vis, n_in = int(visible.sum()), int((visible & in_view).sum())
     e = p["error_m"][passed & visible]
@@ -504,7 +506,7 @@ def perception_panel(ax, k, p):
 
 
 def fig_perception(run):
-    data = read_perception(run)
+    data = run.perception
     fig, axes = plt.subplots(len(PERCEPTION_KEYPOINTS), 1, figsize=(12, 2.6 * len(PERCEPTION_KEYPOINTS) + 0.6),
                              sharex=True)
     for i, k in enumerate(PERCEPTION_KEYPOINTS):
@@ -541,6 +543,8 @@ def main(argv):
         # Every figure by default, the perception figure where the run has perception.csv.
         if not a.only and os.path.exists(os.path.join(a.run_dir, "perception.csv")):
             names = FIGURES + ["perception"]
+        if "perception" in names:
+            run.perception = read_perception(run)  # bad input is found before any figure
         for need in ("ee_error", "q_" + (run.arm_joints[0] if run.arm_joints else "")):
             if not run.has(need):
                 raise BadInput("%s/timeseries.csv: no column '%s'" % (a.run_dir, need))

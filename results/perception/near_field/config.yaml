@@ -239,6 +239,7 @@ control:
     ramp_speed_deg: 2.865
     attack_time: 0.1
     release_time: 0.5
+    sign_hold: true
     hysteresis: 0.05
   filter:
     mode: target

@@ -418,3 +418,27 @@ TEST(Plausibility, AShoulderThatJumpedLosesToTheHeadItDisagreesWith) {
   for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder, Keypoint::kRightShoulder})
     EXPECT_TRUE(f.raw.points[I(k)].valid) << ppsbed::core::kKeypointNames[I(k)];
 }
+
+// The left shoulder not seen, the left elbow measured 0.13 m off (on the forearm near the
+// hand: the forearm 0.12 m long against the learned 0.26 m, beyond the tolerance of 0.11 m
+// at 1.47 m) but within a human's speed of where it was: the hand, where it was, keeps its
+// place, and the elbow — the one that moved — goes.
+TEST(Plausibility, AnElbowItsShoulderDoesNotHoldDoesNotVetoItsHand) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  const double time = learn(gate, rig, params.learn_samples, counts);
+  auto p = personInCamera();
+  p[I(Keypoint::kLeftElbow)] = {0.23, 0.40, 1.47};
+  ASSERT_LT((p[I(Keypoint::kLeftElbow)] - personInCamera()[I(Keypoint::kLeftElbow)]).norm(),
+            params.max_speed_mps * kDt + params.speed_margin_m);
+  Frame f = frameOf(rig, p, time);
+  f.raw.points[I(Keypoint::kLeftShoulder)].valid = false;
+  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+  EXPECT_TRUE(f.raw.points[I(Keypoint::kLeftHand)].valid);
+  EXPECT_FALSE(f.raw.points[I(Keypoint::kLeftElbow)].valid);
+  EXPECT_EQ(counts.dropped[static_cast<int>(st::Implausible::kLimbLength)][I(Keypoint::kLeftElbow)],
+            1);
+  EXPECT_EQ(counts.total(), 1);
+}
