@@ -248,9 +248,10 @@ void PlausibilityGate::checkLimbs(Skeleton3D& raw, std::array<int, kNumKeypoints
     }
     if (!present(end)) continue;
     // Without the parent: no farther from the grandparent (or the twin) than the limbs between.
-    const auto byReach = [&] {
-      return present(root)   ? reachOk({upper, lower}, p(root), p(end))
-             : present(twin) ? reachOk({width, upper, lower}, p(twin), p(end))
+    // (Init-captures: clang 14 does not let a lambda capture structured bindings.)
+    const auto byReach = [&, up = upper, lo = lower] {
+      return present(root)   ? reachOk({up, lo}, p(root), p(end))
+             : present(twin) ? reachOk({width, up, lo}, p(twin), p(end))
                              : true;
     };
     weak[idx(end)] = !present(mid);
