@@ -25,9 +25,8 @@ std::string perceptionDecision(const core::stereo::FrameReport& report, bool usa
 
 PerceptionLog::PerceptionLog(const std::string& path) : file_(path) {
   file_.write(
-      "t,keypoint,visible,in_view,range_m,true_x,true_y,true_z,true_u,true_v,conf,u,v,samples,meas_"
-      "x,"
-      "meas_y,meas_z,meas_range_m,decision,status,out_x,out_y,out_z,error_m,self_m\n");
+      "t,keypoint,visible,in_view,range_m,true_x,true_y,true_z,true_u,true_v,conf,u,v,samples,"
+      "meas_x,meas_y,meas_z,meas_range_m,decision,status,out_x,out_y,out_z,error_m,self_m\n");
 }
 
 void PerceptionLog::add(const PerceptionLogFrame& f) {

@@ -462,12 +462,10 @@ def read_perception(run):
         if need not in cols:
             raise BadInput("%s: no column '%s'" % (path, need))
     kp = np.array(cols["keypoint"], dtype=object)
-    out = {}
-    for k in PERCEPTION_KEYPOINTS:
-        sel = kp == k
-        out[k] = {c: (np.array(cols[c], dtype=object)[sel] if c == "status" else numeric(cols, c)[sel])
-                  for c in ("t", "visible", "in_view", "range_m", "status", "error_m")}
-    return out
+    # Each column converted once, then split by keypoint.
+    col = {c: numeric(cols, c) for c in ("t", "visible", "in_view", "range_m", "error_m")}
+    col["status"] = np.array(cols["status"], dtype=object)
+    return {k: {c: v[kp == k] for c, v in col.items()} for k in PERCEPTION_KEYPOINTS}
 
 
 def perception_panel(ax, k, p):

@@ -15,6 +15,10 @@ constexpr int kNone = -1;
 
 constexpr std::array<Keypoint, 5> kTrunk = {K::kHead, K::kLeftShoulder, K::kRightShoulder,
                                             K::kLeftHip, K::kRightHip};
+bool isTrunk(int k) {
+  return std::find(kTrunk.begin(), kTrunk.end(), static_cast<Keypoint>(k)) != kTrunk.end();
+}
+
 constexpr std::array<Limb, 6> kTrunkLimbs = {Limb::kShoulderWidth, Limb::kLeftTrunk,
                                              Limb::kRightTrunk,    Limb::kHipWidth,
                                              Limb::kLeftNeck,      Limb::kRightNeck};
@@ -437,8 +441,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   checkLimbs(raw, reason, weak, hold);
   checkDuplicates(raw, weak, hold, reason);
   for (int k = 0; k < kNumKeypoints; ++k)
-    if (std::find(kTrunk.begin(), kTrunk.end(), static_cast<Keypoint>(k)) == kTrunk.end())
-      anchored[k] = raw.points[k].valid && reason[k] == kNone && !weak[k];
+    if (!isTrunk(k)) anchored[k] = raw.points[k].valid && reason[k] == kNone && !weak[k];
   checkSpeed(raw, anchored, reason);
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid) continue;
@@ -448,7 +451,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
       // A trunk point outvoted by the others is rejected, not missing: its reference stays
       // until it is anchored again (checkSpeed), so the jump keeps counting against it.
       if (reason[k] == static_cast<int>(Implausible::kLimbLength) && tracks_[k].has_ref &&
-          std::find(kTrunk.begin(), kTrunk.end(), static_cast<Keypoint>(k)) != kTrunk.end())
+          isTrunk(k))
         ++tracks_[k].rejections;
       continue;
     }

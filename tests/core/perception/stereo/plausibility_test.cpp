@@ -76,6 +76,11 @@ double learn(st::PlausibilityGate& gate, const Rig& rig, int n, st::Plausibility
   return n * kDt;
 }
 
+// The hips out of view (not measured this frame).
+void hideHips(Frame& f) {
+  f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
+}
+
 // The only dropped keypoint of a frame, or −1 (−2 if several).
 int onlyDropped(const Skeleton3D& raw) {
   int found = -1;
@@ -210,9 +215,7 @@ TEST(Plausibility, AShoulderWithTheDepthOfAnArmInFrontOfItIsOccluded) {
     if (leaning) p[I(Keypoint::kHead)] *= 1.33 / p[I(Keypoint::kHead)].z();
     p[I(Keypoint::kRightShoulder)] *= leaning ? 0.75 : 0.8;
     Frame f = frameOf(rig, p, time);
-    if (leaning)
-      f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid =
-          false;
+    if (leaning) hideHips(f);
     gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
     if (!leaning) {
       EXPECT_EQ(onlyDropped(f.raw), I(Keypoint::kRightShoulder));
@@ -396,7 +399,7 @@ TEST(Plausibility, AShoulderThatJumpedLosesToTheHeadItDisagreesWith) {
   ASSERT_NEAR((wrong_shoulder - p[I(Keypoint::kHead)]).norm(), 0.17, 0.01);
   for (int i = 0; i < 30; ++i) {
     Frame f = frameOf(rig, p, time);
-    f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
+    hideHips(f);
     const st::PlausibilityCounts before = counts;
     gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
     ASSERT_TRUE(f.raw.points[I(Keypoint::kHead)].valid) << "frame " << i;
@@ -413,7 +416,7 @@ TEST(Plausibility, AShoulderThatJumpedLosesToTheHeadItDisagreesWith) {
   // The arm gone: the shoulder is back where it was and agrees with both.
   p[I(Keypoint::kLeftShoulder)] = truth[I(Keypoint::kLeftShoulder)];
   Frame f = frameOf(rig, p, time);
-  f.raw.points[I(Keypoint::kLeftHip)].valid = f.raw.points[I(Keypoint::kRightHip)].valid = false;
+  hideHips(f);
   gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
   for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder, Keypoint::kRightShoulder})
     EXPECT_TRUE(f.raw.points[I(k)].valid) << ppsbed::core::kKeypointNames[I(k)];
