@@ -16,6 +16,13 @@ namespace {
   throw cfg::ConfigError(file + ": key '" + key + "': " + msg);
 }
 
+// JSON text of a plan or a run's parameters. yaml-cpp can hand over strings that are not
+// valid UTF-8 (the sweep fuzzer found one), which nlohmann's dump() throws on; such bytes
+// are written as U+FFFD instead.
+std::string textOf(const nlohmann::ordered_json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 std::string lastSegment(const std::string& key) {
   const auto dot = key.rfind('.');
   return dot == std::string::npos ? key : key.substr(dot + 1);
@@ -150,7 +157,7 @@ void validateSweep(const Sweep& s, const std::vector<SweepRun>& runs) {
     try {
       scenarios::loadScenario(s.scenario, sets);
     } catch (const cfg::ConfigError& e) {
-      throw cfg::ConfigError(s.file + ": run " + r.id + " (" + r.parameters.dump() +
+      throw cfg::ConfigError(s.file + ": run " + r.id + " (" + textOf(r.parameters) +
                              "): " + e.what());
     }
   }
@@ -162,7 +169,7 @@ std::string planOf(const Sweep& s, const std::vector<SweepRun>& runs) {
   j["runs"] = nlohmann::ordered_json::array();
   for (const SweepRun& r : runs)
     j["runs"].push_back({{"id", r.id}, {"overrides", r.overrides}, {"seed", r.seed}});
-  return j.dump();
+  return textOf(j);
 }
 
 }  // namespace ppsbed::tools::batch
