@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/input/files.hpp"
@@ -397,6 +398,57 @@ YAML::Node resolve(const Node& schema, const YAML::Node& doc, const std::string&
   return out;
 }
 
+namespace {
+// yaml-cpp turns the double-quoted escapes \N and \_ into the single bytes 0x85 and 0xa0,
+// not into UTF-8: a scalar holding one would end in an output file that cannot be written.
+// `seen` holds the collections already walked, by their position in the text and their depth
+// (a map and its first key, a complex one, start at the same place): an alias is the node it
+// names, so nested aliases are walked once per depth, not once per expansion.
+// `where` names the file (a line number is added) or the --set argument (lines = false).
+void checkScalarsAreUtf8(const std::string& where, bool lines, const YAML::Node& n,
+                         std::set<std::pair<int, int>>& seen, int depth = 0) {
+  if (n.IsScalar()) {
+    const std::string& v = n.Scalar();
+    if (const auto bad = input::firstInvalidUtf8(v); bad != std::string::npos)
+      throw ConfigError(
+          input::expectedGot(lines ? fmt::format("{}: line {}", where, n.Mark().line + 1) : where,
+                             "UTF-8 text (write the character itself, not the escape \\N or \\_)",
+                             fmt::format("the byte 0x{:02x}", static_cast<unsigned char>(v[bad]))));
+    return;
+  }
+  if (!n.IsMap() && !n.IsSequence()) return;
+  if (!seen.insert({n.Mark().pos, depth}).second) return;
+  for (const auto& child : n) {
+    if (n.IsMap()) {
+      checkScalarsAreUtf8(where, lines, child.first, seen, depth + 1);
+      checkScalarsAreUtf8(where, lines, child.second, seen, depth + 1);
+    } else {
+      checkScalarsAreUtf8(where, lines, child, seen, depth + 1);
+    }
+  }
+}
+
+void checkScalarsAreUtf8(const std::string& where, bool lines, const YAML::Node& doc) {
+  std::set<std::pair<int, int>> seen;
+  checkScalarsAreUtf8(where, lines, doc, seen);
+}
+
+// YAML 1.2 allows no control character but tab and line breaks; yaml-cpp reads a NUL
+// followed by text as a byte that is not UTF-8 (the sweep fuzzer's finding).
+void checkPrintable(const std::string& where, bool lines, const std::string& text) {
+  const auto control = std::find_if(text.begin(), text.end(), [](char c) {
+    const auto b = static_cast<unsigned char>(c);
+    return (b < 0x20 && c != '\t' && c != '\n' && c != '\r') || b == 0x7f;
+  });
+  if (control != text.end())
+    throw ConfigError(input::expectedGot(
+        lines ? fmt::format("{}: line {}", where, input::lineOf(text, control - text.begin()))
+              : where,
+        "printable text (YAML allows no control character but tab and line breaks)",
+        fmt::format("the byte 0x{:02x}", static_cast<unsigned char>(*control))));
+}
+}  // namespace
+
 void applyOverride(const Node& schema, YAML::Node& doc, const std::string& assignment) {
   if (const auto bad = input::firstInvalidUtf8(assignment); bad != std::string::npos)
     throw ConfigError(input::expectedGot(
@@ -411,12 +463,15 @@ void applyOverride(const Node& schema, YAML::Node& doc, const std::string& assig
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
 
+  const std::string where = "--set " + input::quote(assignment);
+  checkPrintable(where, false, assignment);
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError("--set " + path + ": cannot parse value '" + text + "': " + e.what());
   }
+  checkScalarsAreUtf8(where, false, value);
   const Node* n = &schema;
   std::string walked;
   // yaml-cpp nodes are handles: walk with fresh handles so assignment writes into `doc`.
@@ -475,6 +530,7 @@ YAML::Node loadFile(const std::string& path) {
     throw ConfigError(input::expectedGot(
         fmt::format("{}: line {}", path, input::lineOf(text, bad)), "UTF-8 text",
         fmt::format("the byte 0x{:02x}", static_cast<unsigned char>(text[bad]))));
+  checkPrintable(path, true, text);
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
@@ -485,6 +541,7 @@ YAML::Node loadFile(const std::string& path) {
     throw ConfigError(path + ": cannot read YAML: " + input::quote(e.what()));
   }
   if (!doc.IsDefined() || doc.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  checkScalarsAreUtf8(path, true, doc);
   if (!doc.IsMap())
     throw ConfigError(
         input::expectedGot(path, "a map of keys at the root of the file",

@@ -16,9 +16,9 @@ namespace {
   throw cfg::ConfigError(file + ": key '" + key + "': " + msg);
 }
 
-// JSON text of a plan or a run's parameters. yaml-cpp can hand over strings that are not
-// valid UTF-8 (the sweep fuzzer found one), which nlohmann's dump() throws on; such bytes
-// are written as U+FFFD instead.
+// JSON text of a plan or a run's parameters. cfg::loadFile refuses what made yaml-cpp hand
+// over bytes that are not UTF-8 (a NUL, the escapes \N and \_: the sweep fuzzer's finding),
+// on which nlohmann's dump() throws; should another way appear, they are written as U+FFFD.
 std::string textOf(const nlohmann::ordered_json& j) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }

@@ -230,3 +230,50 @@ TEST(SchemaBadInput, AHugeListIndexInASetIsAnError) {
   EXPECT_THROW(cfg::applyOverride(*schema(), doc, "keyframes.99999999999999999999999.t=2"),
                cfg::ConfigError);
 }
+
+TEST(SchemaBadInput, ControlBytesAreRefusedWithTheirLine) {
+  // A NUL followed by text is what yaml-cpp turned into the byte 0xa0 (the sweep fuzzer).
+  const std::string e =
+      loadError(tempYaml("nul.yaml", std::string("name: a\ndescription: n\0_ame\n", 27)));
+  EXPECT_NE(e.find("nul.yaml: line 2: expected printable text"), std::string::npos) << e;
+  EXPECT_NE(e.find("got the byte 0x00"), std::string::npos) << e;
+  EXPECT_NE(loadError(tempYaml("ff.yaml", "name: a\f\n")).find("line 1: expected printable"),
+            std::string::npos);
+  EXPECT_TRUE(cfg::loadFile(tempYaml("tabs.yaml", "name: a\t\r\ndescription: b\n")).IsMap())
+      << "tab and CR LF are text";
+}
+
+TEST(SchemaBadInput, EscapesThatYamlCppWritesAsBytesThatAreNotUtf8AreRefused) {
+  for (const char* escape : {"\\N", "\\_"}) {
+    const std::string e = loadError(tempYaml(
+        "escape.yaml", std::string("name: a\nkeyframes:\n  - {t: \"x") + escape + "\"}\n"));
+    EXPECT_NE(e.find("escape.yaml: line 3: expected UTF-8 text"), std::string::npos)
+        << escape << ": " << e;
+  }
+  YAML::Node doc(YAML::NodeType::Map);
+  try {
+    cfg::applyOverride(*schema(), doc, "description=\"a\\Nb\"");
+    ADD_FAILURE() << "the escape came through --set";
+  } catch (const cfg::ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("expected UTF-8 text"), std::string::npos) << err.what();
+  }
+  EXPECT_THROW(cfg::applyOverride(*schema(), doc, std::string("description=a\0b", 15)),
+               cfg::ConfigError);
+  EXPECT_EQ(cfg::loadFile(tempYaml("nbsp.yaml",
+                                   "description: \"a\xc2\xa0"
+                                   "b\"\n"))["description"]
+                .as<std::string>(),
+            "a\xc2\xa0"
+            "b")
+      << "the character itself is UTF-8";
+}
+
+TEST(SchemaBadInput, NestedAliasesAreCheckedWithoutExpandingThem) {
+  std::string text = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'z'; ++c) {  // 10^25 scalars once expanded
+    text += std::string(1, c) + ": &" + c + " [";
+    for (int i = 0; i < 10; ++i) text += std::string(i ? ", *" : "*") + static_cast<char>(c - 1);
+    text += "]\n";
+  }
+  EXPECT_TRUE(cfg::loadFile(tempYaml("aliases.yaml", text)).IsMap());
+}
