@@ -413,45 +413,57 @@ void RunLog::clearanceJson(nlohmann::ordered_json& s) const {
   s["min_clearance_time_s"] = mt;
 }
 
+namespace {
+// A statistic of no sample is null, not 0: a hand never passed on is not a hand seen
+// without error.
+nlohmann::ordered_json statOf(const core::stereo::ErrorStats& e, double value) {
+  return e.n > 0 ? nlohmann::ordered_json(round9(value)) : nlohmann::ordered_json(nullptr);
+}
+nlohmann::ordered_json rateOf(int frames, double rate) {
+  return frames > 0 ? nlohmann::ordered_json(round9(rate)) : nlohmann::ordered_json(nullptr);
+}
+}  // namespace
+
 nlohmann::ordered_json RunLog::perceptionJson() const {
   nlohmann::ordered_json perception = nlohmann::ordered_json::object();
   for (int k = 0; k < core::kNumKeypoints; ++k) {
     const auto e = perception_errors_.summary(static_cast<Keypoint>(k));
     if (e.frames_true == 0) continue;
     auto& entry = perception[std::string(core::kKeypointNames[k])] = {
-        {"median", round9(e.error3d_m.median)},
-        {"p95", round9(e.error3d_m.p95)},
+        {"median", statOf(e.error3d_m, e.error3d_m.median)},
+        {"p95", statOf(e.error3d_m, e.error3d_m.p95)},
         {"dropout", round9(e.dropout_rate)},
         {"frames", e.frames_true},
-        {"median_2d_px", round9(e.error2d_px.median)}};
+        {"median_2d_px", statOf(e.error2d_px, e.error2d_px.median)}};
     if (!camera_perception_) continue;
-    entry["p99"] = round9(e.error3d_m.p99);
+    entry["p99"] = statOf(e.error3d_m, e.error3d_m.p99);
     for (int r = 0; r < core::stereo::kNumImplausible; ++r)
       entry["dropped"][std::string(core::stereo::kImplausibleNames[r])] =
           plausibility_.dropped[r][k];
     for (int b = 0; b < core::stereo::kNumRangeBins; ++b) {
       const auto& r = e.by_range[b];
       if (r.frames_true == 0) continue;
-      entry["by_range"][core::stereo::kRangeBinNames[b]] = {{"median", round9(r.error3d_m.median)},
-                                                            {"p99", round9(r.error3d_m.p99)},
-                                                            {"dropout", round9(r.dropout_rate)},
-                                                            {"frames", r.frames_true}};
+      entry["by_range"][core::stereo::kRangeBinNames[b]] = {
+          {"median", statOf(r.error3d_m, r.error3d_m.median)},
+          {"p99", statOf(r.error3d_m, r.error3d_m.p99)},
+          {"dropout", round9(r.dropout_rate)},
+          {"frames", r.frames_true}};
       // A hand's dropout over the frames it is wholly in view (its fingers inside the image
       // too): a hand leaving the image apart from the network's misses.
       if (k == static_cast<int>(Keypoint::kLeftHand) ||
           k == static_cast<int>(Keypoint::kRightHand)) {
         auto& bin = entry["by_range"][core::stereo::kRangeBinNames[b]];
-        bin["dropout_in_view"] = round9(r.dropout_in_view);
+        bin["dropout_in_view"] = rateOf(r.frames_in_view, r.dropout_in_view);
         bin["frames_in_view"] = r.frames_in_view;
       }
     }
   }
   if (camera_perception_) {  // every keypoint passed on, pooled
     const auto all = perception_errors_.pooled3d();
-    perception["all"] = {{"median", round9(all.median)},
-                         {"p95", round9(all.p95)},
-                         {"p99", round9(all.p99)},
-                         {"max", round9(all.max)},
+    perception["all"] = {{"median", statOf(all, all.median)},
+                         {"p95", statOf(all, all.p95)},
+                         {"p99", statOf(all, all.p99)},
+                         {"max", statOf(all, all.max)},
                          {"samples", all.n}};
   }
   return perception;

@@ -77,3 +77,43 @@ TEST(RunLog, PflContactRowIsTheTwoBodyModel) {
   EXPECT_NEAR(c.at("energy_limit_j").get<double>(), 0.5226667, 1e-6);
   EXPECT_TRUE(c.at("within").get<bool>());
 }
+
+// A hand in view that is never passed on has no error statistics: null in summary.json, not
+// 0 (which would read as a hand seen without error); its dropout is 1.
+TEST(RunLog, AHandNeverPassedOnHasNullStatisticsNotZero) {
+  Periods p;
+  sc::RunLog log(freshDir("null_stats"), true, 0.2, 0.02, {core::SkinPart::kLeftHand});
+  core::Skeleton3D truth, estimate;
+  core::Keypoints2D truth2d, estimate2d;
+  const auto head = static_cast<int>(core::Keypoint::kHead);
+  const auto hand = static_cast<int>(core::Keypoint::kRightHand);
+  for (int k : {head, hand}) {
+    truth.points[k].valid = true;
+    truth.points[k].p_R = Eigen::Vector3d(-0.8, 0.0, 0.1 * k);
+    truth2d.points[k].valid = true;
+  }
+  estimate.points[head] = truth.points[head];
+  estimate.points[head].p_R.x() += 0.02;  // the head seen 2 cm off
+  estimate2d.points[head] = truth2d.points[head];
+  std::array<bool, core::kNumKeypoints> whole{};
+  whole[head] = true;  // the hand only partly in view: no frame for dropout_in_view
+  const Eigen::Vector3d eye = Eigen::Vector3d::Zero();
+  for (int f = 0; f < 5; ++f)
+    log.perceptionErrors().add(estimate, truth, estimate2d, truth2d, &eye, &whole);
+  log.addPlausibility({});
+  log.tick(p.record(0.0, 1.0, 1.0, 0.0));
+  const auto s = log.finish(0.0);
+  const auto& pe = s.at("perception_error_m");
+  EXPECT_NEAR(pe.at("head").at("median").get<double>(), 0.02, 1e-9);
+  const auto& r = pe.at("r_hand");
+  EXPECT_EQ(r.at("frames").get<int>(), 5);
+  EXPECT_EQ(r.at("dropout").get<double>(), 1.0);
+  for (const char* stat : {"median", "p95", "p99", "median_2d_px"})
+    EXPECT_TRUE(r.at(stat).is_null()) << stat << ": " << r.at(stat).dump();
+  const auto& far = r.at("by_range").at(">=0.5");
+  EXPECT_TRUE(far.at("median").is_null()) << far.dump();
+  EXPECT_TRUE(far.at("p99").is_null()) << far.dump();
+  EXPECT_EQ(far.at("frames_in_view").get<int>(), 0);
+  EXPECT_TRUE(far.at("dropout_in_view").is_null()) << far.dump();
+  EXPECT_EQ(pe.at("all").at("samples").get<int>(), 5);
+}
