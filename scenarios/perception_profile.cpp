@@ -14,6 +14,7 @@ void applyPerceptionProfile(const std::string& profile, PerceptionConfig& c) {
   c.stereo.skeleton.hand_slide = 0.0;
   c.stereo.skeleton.surface_to_centre = false;
   c.stereo.skeleton.temporal = core::stereo::Skeleton3DParams::Temporal::kMedian;
+  c.stereo.rectify.alpha = -1.0;  // OpenCV's default scaling: the paper does not set one
 }
 
 PerceptionConfig perceptionConfig(const Scenario& s) {

@@ -263,12 +263,11 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // <= 5 cm at >= 0.5 m from the eye with <= 20 % dropout, <= 10 cm at 0.3-0.5 m. The far
 // hands' dropout is counted over the frames with the whole hand in the image
 // (`dropout_in_view`): in hand_vs_head they hang at the image's bottom edge, and over every
-// frame with the hand's centre in view their dropout is 36 % and 23 %; with the whole hand
-// in it the right hand's is 12.5 % (asserted). circle's left hand beyond 0.5 m is never
-// wholly in view (it hangs at the bottom edge): its dropout over all frames is asserted.
-// Not met, findings (results/perception/README.md): hand_vs_head's left hand, 28 % with
-// the whole hand in view (lost at the image's right edge, 13-24 px from it, 16.2-16.8 s);
-// static_reach's hands at >= 0.5 m, seen while the person stands half outside the image.
+// frame with the hand's centre in view their dropout is 7 % and 24 %; with the whole hand
+// in it 0 % and 12.5 % (both asserted). circle's left hand beyond 0.5 m is never wholly in
+// view (it hangs at the bottom edge): its dropout over all frames is asserted.
+// Not met, a finding (results/perception/README.md): static_reach's hands at >= 0.5 m, seen
+// only while the person stands half outside the image.
 void expectPerceptionTargets(const std::string& scenario, const json& pe) {
   EXPECT_LE(pe["all"]["p99"].get<double>(), 0.25) << pe["all"].dump();
   const auto bin = [&](const char* hand, const char* range) -> const json& {
@@ -289,6 +288,7 @@ void expectPerceptionTargets(const std::string& scenario, const json& pe) {
     }
   }
   if (scenario != "static_reach") expectDropoutInView("r_hand");
+  if (scenario == "hand_vs_head") expectDropoutInView("l_hand");
   ASSERT_TRUE(pe["l_hand"]["by_range"].contains("0.3-0.5"));
   EXPECT_LE(bin("l_hand", "0.3-0.5")["median"].get<double>(), 0.10);
 }

@@ -36,7 +36,8 @@ TEST(PerceptionProfile, PaperForcesThePapersPipeline) {
   EXPECT_TRUE(c.stereo.skeleton.limbs.enabled);
   EXPECT_EQ(c.stereo.skeleton.sampling, core::stereo::WindowSampling::kMean);
   EXPECT_EQ(c.stereo.skeleton.hand_slide, 0.0);
-  EXPECT_EQ(c.stereo.skeleton.window, 7);  // untouched keys stay
+  EXPECT_EQ(c.stereo.rectify.alpha, -1.0);  // OpenCV's default scaling, not near_field's 0.5
+  EXPECT_EQ(c.stereo.skeleton.window, 7);   // untouched keys stay
 }
 
 TEST(PerceptionProfileBadInput, AnUnknownProfileNamesTheKey) {

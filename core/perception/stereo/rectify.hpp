@@ -33,8 +33,13 @@ class StereoInputError : public InputError {
 
 struct RectifyParams {
   // cv::stereoRectify's free scaling: −1 keeps the focal length (OpenCV's default scaling),
-  // 0 zooms so that only valid pixels remain, 1 keeps every source pixel.
-  double alpha = -1.0;
+  // 0 zooms so that only valid pixels remain, 1 keeps every source pixel. 0.5, measured
+  // against −1 and 1 (results/perception/README.md): −1 cuts about the left image's rightmost
+  // 20 px, which the eyes' vergence rotates out of the rectified image, so a hand there gets
+  // no depth (hand_vs_head's left hand: 28 % dropout with it wholly in view, 0 % at 0.5);
+  // 1 also measures the network's misplaced keypoints of a body cut by the image's border
+  // (static_reach's pooled p99 0.27 m, over issue 16's 0.25 m; 0.18 m at 0.5).
+  double alpha = 0.5;
   // X_ClCr changes below these leave the cached rectification in place.
   double recompute_tol_rad = 1e-4;
   double recompute_tol_m = 1e-5;

@@ -91,7 +91,7 @@ TEST(Rectify, PointMappingEqualsUndistortPointsWithR1P1) {
   const cv::Vec3d T(X_CrCl.translation().x(), X_CrCl.translation().y(), X_CrCl.translation().z());
   cv::Mat R1, R2, P1, P2, Q;
   cv::stereoRectify(K, cv::noArray(), K, cv::noArray(), cv::Size(k.width, k.height), R, T, R1, R2,
-                    P1, P2, Q, cv::CALIB_ZERO_DISPARITY, -1);
+                    P1, P2, Q, cv::CALIB_ZERO_DISPARITY, st::RectifyParams{}.alpha);
   std::vector<cv::Point2d> src = {{0, 0}, {319, 0}, {160, 120}, {12.5, 200.25}, {300, 239}};
   std::vector<cv::Point2d> dst;
   cv::undistortPoints(src, dst, K, cv::noArray(), R1, P1);

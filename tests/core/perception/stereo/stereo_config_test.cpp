@@ -39,7 +39,7 @@ TEST(StereoConfig, DefaultsAreThePublishedNumbers) {
   EXPECT_TRUE(p.plausibility.enabled);
   EXPECT_EQ(p.skeleton.sampling, st::WindowSampling::kMedian);
   EXPECT_EQ(p.skeleton.hand_slide, 0.6);
-  EXPECT_EQ(p.rectify.alpha, -1.0);
+  EXPECT_EQ(p.rectify.alpha, 0.5);
   EXPECT_NEAR(p.rectify.max_relative_rotation_rad, 60.0 * M_PI / 180.0, 1e-15);
   EXPECT_NEAR(p.rectify.max_baseline_angle_rad, 45.0 * M_PI / 180.0, 1e-15);
   EXPECT_EQ(p.roi_margin_px, 32);
