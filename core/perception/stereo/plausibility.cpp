@@ -421,14 +421,26 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   const Eigen::Isometry3d& X_ClrR = X_ClrR_;
   const double m = params_.image_margin_px, fb = fb_;
   std::array<double, kNumKeypoints> z{};
+  std::array<double, kTrunk.size()> trunk_z{};
+  int n_trunk = 0;
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid) continue;
     z[k] = (X_ClrR * raw.points[k].p_R).z();
+    if (isTrunk(k)) trunk_z[n_trunk++] = z[k];
+  }
+  // The match must lie in the right image at the depth measured or, when that is farther,
+  // at the body's: near the left border a part's true match leaves the right image, and
+  // what SGBM finds there instead is farther (the padding or the room), so the measured
+  // depth alone would let it pass.
+  const double body_z = n_trunk > 0 ? median(trunk_z, n_trunk) : INFINITY;
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    if (!raw.points[k].valid) continue;
     const Eigen::Vector2d& uv = keypoints.points[k].uv_px;
     const Eigen::Vector2d r = rectifier.rectifyLeftPixel(uv);
+    const double z_match = body_z > 0.0 ? std::min(z[k], body_z) : z[k];
     const bool inside = uv.x() >= m && uv.y() >= m && uv.x() <= intrinsics.width - 1 - m &&
                         uv.y() <= intrinsics.height - 1 - m && z[k] > 0.0 &&
-                        r.x() - fb / z[k] >= m && r.x() < disparity.cols;
+                        r.x() - fb / z_match >= m && r.x() < disparity.cols;
     if (!inside)
       reason[k] = static_cast<int>(Implausible::kOutsideImage);
     else if (self && self->distance(raw.points[k].p_R) <= params_.self_margin_m)

@@ -7,7 +7,9 @@
 // Reasons, checked in this order (the first that applies drops the keypoint):
 //   outside_image  the 2D keypoint lies within `image_margin_px` of the left image's border
 //                  (its window is cut, the network extrapolates there), or its match would
-//                  fall outside the right image (u' − d < 0): no disparity can be right.
+//                  fall outside the right image (u' − d < 0) at the depth measured or, if
+//                  that is farther, at the body's (the trunk points' median): no disparity
+//                  can be right, and what SGBM finds instead there lies farther.
 //   self           it lies on the robot's own body (within self_margin_m of its collision
 //                  primitives, self_model.hpp): the robot's arm or hand in front of the
 //                  person, or the network's keypoint put on it. A human part touching the

@@ -275,6 +275,40 @@ TEST(Plausibility, AJumpFasterThanAHumanIsDroppedUntilTheTrackIsReacquired) {
   EXPECT_EQ(onlyDropped(f.raw), -1);
 }
 
+// Near the left border a part's true match leaves the right image, and SGBM finds a farther
+// one (the padding, the room): at that depth the match is inside, so the depth measured
+// alone would pass it. At the body's depth it is not: dropped as outside_image (the
+// benchmark's right shoulder 0.63 m away, measured 0.46 m too far, 5 px off in 2D).
+TEST(Plausibility, AMatchThatLeavesTheRightImageAtTheBodysDepthIsDropped) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  const double time = learn(gate, rig, 3, counts);
+  const double fb = rig.rect.focalRect() * rig.rect.baseline(), body_z = 1.5, z = 1.8;
+  ASSERT_LT(z, body_z + params.background_m) << "not the background check's case";
+  // Between the border distances at which the match leaves the right image at z and at the
+  // body's depth.
+  const double u = params.image_margin_px + 0.5 * (fb / z + fb / body_z);
+  auto p = personInCamera(body_z);
+  p[I(Keypoint::kRightHand)] = {(u - rig.k.cx) / rig.k.fx * z, 0.3, z};
+  Frame f = frameOf(rig, p, time);
+  ASSERT_NEAR(rig.rect.rectifyLeftPixel(f.kp.points[I(Keypoint::kRightHand)].uv_px).x(), u, 0.2);
+  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+  EXPECT_EQ(onlyDropped(f.raw), I(Keypoint::kRightHand));
+  EXPECT_EQ(counts.of(st::Implausible::kOutsideImage), 1);
+  // The same hand at a depth nearer than the body's: its own depth decides, as before.
+  st::PlausibilityGate gate2(params);
+  learn(gate2, rig, 3, counts);
+  const double u_near = params.image_margin_px + fb / 1.2 + 0.5;  // inside at 1.2 m
+  p = personInCamera(body_z);
+  p[I(Keypoint::kRightHand)] = {(u_near - rig.k.cx) / rig.k.fx * 1.2, 0.3, 1.2};
+  Frame g = frameOf(rig, p, time);
+  st::PlausibilityCounts counts2;
+  gate2.apply(g.kp, rig.rect, rig.disparity, g.raw, counts2);
+  EXPECT_EQ(counts2.of(st::Implausible::kOutsideImage), 0);
+}
+
 TEST(Plausibility, KeypointsAtTheBorderOrWhoseMatchLeavesTheRightImageAreDropped) {
   Rig rig;
   st::PlausibilityGate gate(st::PlausibilityParams{});
