@@ -142,7 +142,7 @@ perception:
   stereo:
     roi_margin_px: 32
     rectify:
-      alpha: -1
+      alpha: 0.5
       recompute_tol_rad: 1e-04
       recompute_tol_m: 1e-05
       max_relative_rotation_deg: 60
