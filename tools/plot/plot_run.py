@@ -507,12 +507,15 @@ def fig_perception(run):
     data = run.perception
     fig, axes = plt.subplots(len(PERCEPTION_KEYPOINTS), 1, figsize=(12, 2.6 * len(PERCEPTION_KEYPOINTS) + 0.6),
                              sharex=True)
+    # One legend of every panel's artists: a band (a miss) may appear in a lower panel only.
+    legend = {}
     for i, k in enumerate(PERCEPTION_KEYPOINTS):
         ax2 = perception_panel(axes[i], k, data[k])
-        if i == 0:
-            h1, l1 = axes[i].get_legend_handles_labels()
-            h2, l2 = ax2.get_legend_handles_labels()
-            axes[i].legend(h1 + h2, l1 + l2, loc="upper left", bbox_to_anchor=(1.07, 1.0), fontsize=8)
+        for ax in (axes[i], ax2):
+            for h, label in zip(*ax.get_legend_handles_labels()):
+                legend.setdefault(label, h)
+    axes[0].legend(list(legend.values()), list(legend.keys()), loc="upper left", bbox_to_anchor=(1.07, 1.0),
+                   fontsize=8)
     axes[-1].set_xlabel("time (s)")
     fig.suptitle(run.title("perception: the error of what the PPS got, against the rig's anatomy"), fontsize=11)
     fig.tight_layout()
