@@ -405,13 +405,17 @@ namespace {
 // (a map and its first key, a complex one, start at the same place): an alias is the node it
 // names, so nested aliases are walked once per depth, not once per expansion.
 // `where` names the file (a line number is added) or the --set argument (lines = false).
+std::string whereAt(const std::string& where, bool lines, std::size_t line) {
+  return lines ? fmt::format("{}: line {}", where, line) : where;
+}
+
 void checkScalarsAreUtf8(const std::string& where, bool lines, const YAML::Node& n,
                          std::set<std::pair<int, int>>& seen, int depth = 0) {
   if (n.IsScalar()) {
     const std::string& v = n.Scalar();
     if (const auto bad = input::firstInvalidUtf8(v); bad != std::string::npos)
       throw ConfigError(
-          input::expectedGot(lines ? fmt::format("{}: line {}", where, n.Mark().line + 1) : where,
+          input::expectedGot(whereAt(where, lines, n.Mark().line + 1),
                              "UTF-8 text (write the character itself, not the escape \\N or \\_)",
                              fmt::format("the byte 0x{:02x}", static_cast<unsigned char>(v[bad]))));
     return;
@@ -442,8 +446,7 @@ void checkPrintable(const std::string& where, bool lines, const std::string& tex
   });
   if (control != text.end())
     throw ConfigError(input::expectedGot(
-        lines ? fmt::format("{}: line {}", where, input::lineOf(text, control - text.begin()))
-              : where,
+        whereAt(where, lines, input::lineOf(text, control - text.begin())),
         "printable text (YAML allows no control character but tab and line breaks)",
         fmt::format("the byte 0x{:02x}", static_cast<unsigned char>(*control))));
 }

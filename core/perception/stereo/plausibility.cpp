@@ -44,6 +44,17 @@ double median(std::array<double, N> v, int n) {
   return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
+// The body's depth: the median of the trunk points measured and not dropped (robust to one
+// or two wrong ones); +inf without any.
+double bodyDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
+                 const std::array<int, kNumKeypoints>& reason) {
+  std::array<double, kTrunk.size()> trunk_z{};
+  int n = 0;
+  for (Keypoint k : kTrunk)
+    if (raw.points[idx(k)].valid && reason[idx(k)] == kNone) trunk_z[n++] = z[idx(k)];
+  return n > 0 ? median(trunk_z, n) : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 // Ranges wide enough for adults of 1.5–1.95 m (joint-centre lengths of Winter's
@@ -382,13 +393,7 @@ void PlausibilityGate::learn(const Skeleton3D& accepted) {
 // Depth against the body's (plausibility.hpp: background, occluded).
 void PlausibilityGate::checkDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
                                   std::array<int, kNumKeypoints>& reason) const {
-  // The body's depth: the median of the trunk points (robust to one or two wrong ones).
-  std::array<double, kTrunk.size()> trunk_z{};
-  int n = 0;
-  for (Keypoint k : kTrunk)
-    if (raw.points[idx(k)].valid && reason[idx(k)] == kNone) trunk_z[n++] = z[idx(k)];
-  if (n > 0) {
-    const double body_z = median(trunk_z, n);
+  if (const double body_z = bodyDepth(raw, z, reason); std::isfinite(body_z)) {
     for (int k = 0; k < kNumKeypoints; ++k)
       if (raw.points[k].valid && reason[k] == kNone && z[k] > body_z + params_.background_m)
         reason[k] = static_cast<int>(Implausible::kBackground);
@@ -397,6 +402,7 @@ void PlausibilityGate::checkDepth(const Skeleton3D& raw, const std::array<double
   // view the median of three is the shoulder itself or a head leaning in.
   for (Keypoint k : {K::kLeftShoulder, K::kRightShoulder, K::kLeftHip, K::kRightHip}) {
     if (!raw.points[idx(k)].valid || reason[idx(k)] != kNone) continue;
+    std::array<double, kTrunk.size()> trunk_z{};
     int m_others = 0;
     for (Keypoint o : kTrunk)
       if (o != k && raw.points[idx(o)].valid && reason[idx(o)] == kNone)
@@ -421,18 +427,13 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   const Eigen::Isometry3d& X_ClrR = X_ClrR_;
   const double m = params_.image_margin_px, fb = fb_;
   std::array<double, kNumKeypoints> z{};
-  std::array<double, kTrunk.size()> trunk_z{};
-  int n_trunk = 0;
-  for (int k = 0; k < kNumKeypoints; ++k) {
-    if (!raw.points[k].valid) continue;
-    z[k] = (X_ClrR * raw.points[k].p_R).z();
-    if (isTrunk(k)) trunk_z[n_trunk++] = z[k];
-  }
+  for (int k = 0; k < kNumKeypoints; ++k)
+    if (raw.points[k].valid) z[k] = (X_ClrR * raw.points[k].p_R).z();
   // The match must lie in the right image at the depth measured or, when that is farther,
   // at the body's: near the left border a part's true match leaves the right image, and
   // what SGBM finds there instead is farther (the padding or the room), so the measured
   // depth alone would let it pass.
-  const double body_z = n_trunk > 0 ? median(trunk_z, n_trunk) : INFINITY;
+  const double body_z = bodyDepth(raw, z, reason);
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid) continue;
     const Eigen::Vector2d& uv = keypoints.points[k].uv_px;
