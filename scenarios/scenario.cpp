@@ -62,6 +62,70 @@ cfg::NodePtr keypointValenceMap() {
       Double(0.0, "valence θ of this keypoint's obstacle", -1.0, 1.0),
       "valence per keypoint (head, l_hand, r_hand, l_elbow, ...); unnamed ones are 0");
 }
+cfg::NodePtr robotSchema() {
+  return Map(
+      {{"urdf",
+        String("", "robot URDF (empty: the repository's models/icub/icub_upper_body.urdf)")},
+       {"profile", cfg::Optional(String("",
+                                        "robot profile: a name in models/robots (icub, "
+                                        "icub_models) or a .yaml file; absent: icub"))},
+       {"package_path", cfg::Optional(String("",
+                                             "folders searched for the URDF's package:// meshes, "
+                                             "':'-separated, relative to this file; before "
+                                             "$PPSBED_PACKAGE_PATH and $ROS_PACKAGE_PATH"))},
+       {"position", Vector({0.0, 0.0, 0.6}, "X_WR: the root frame's origin in the world (m)", 3)},
+       {"initial_joints_deg", OpenMap(Double(0.0, "joint value (deg)"),
+                                      "start configuration by joint: the URDF's name or "
+                                      "the role's in the robot profile (l_elbow, "
+                                      "neck_pitch); unnamed joints at 0 (clamped to "
+                                      "limits)")},
+       {"head", Map({{"neck_pitch_deg", Double(0.0, "neck pitch (deg)")},
+                     {"neck_roll_deg", Double(0.0, "neck roll (deg)")},
+                     {"neck_yaw_deg", Double(0.0, "neck yaw (deg)")},
+                     {"eyes_tilt_deg", Double(0.0, "eyes tilt (deg)")},
+                     {"version_deg", Double(0.0, "eye version (deg)")},
+                     {"vergence_deg", Double(0.0, "eye vergence (deg)", 0.0, 50.0)}},
+                    "fixed gaze of the run")}});
+}
+
+cfg::NodePtr perceptionSchema() {
+  return Map(
+      {{"keypoints", String("blazepose",
+                            "blazepose (render → network → stereo), oracle2d (true 2D "
+                            "keypoints → stereo) or oracle (true 3D keypoints, no rendering)",
+                            {"blazepose", "oracle2d", "oracle"})},
+       {"profile", String("near_field",
+                          "camera perception: near_field (the keys below) or paper (the "
+                          "paper's: hand at the wrist, window mean, its limb rules, no "
+                          "plausibility stage); scenarios/perception_profile.hpp",
+                          {"near_field", "paper"})},
+       {"latency_s", Double(0.033, "perception latency in sim time (s)", 0.0, 2.0)},
+       {"valence", keypointValenceMap()},
+       {"obstacle_radius_m", Double(0.035, "radius of every obstacle sphere (m)", 0.0, 0.5)},
+       {"hold_s",
+        Double(0.2, "keep the last obstacles this long without new input (s)", 0.0, 10.0)},
+       {"oracle",
+        Map({{"noise_m", Double(0.0, "σ of the Gaussian 3D noise per axis (m)", 0.0, 1.0)},
+             {"dropout",
+              Double(0.0, "probability that a keypoint is missed in a frame", 0.0, 1.0)}},
+            "the oracle backend (true 3D keypoints)")},
+       {"pose", without(core::keypoints::keypointsSchema(), {"backend", "latency_s"})},
+       {"stereo", core::stereo::stereoSchema()}});
+}
+
+cfg::NodePtr renderSchema() {
+  return Map({{"width", Int(320, "image width (px)", 16, 4096)},
+              {"height", Int(240, "image height (px)", 16, 4096)},
+              {"fx", Double(257.34, "focal length (px)", 1.0, 1e5)},
+              {"fy", Double(257.34, "focal length (px)", 1.0, 1e5)},
+              {"cx", Double(160.0, "principal point (px)")},
+              {"cy", Double(120.0, "principal point (px)")},
+              {"table", Bool(true, "a table between robot and human")},
+              {"table_height", Double(0.75, "table top height above the floor (m)", 0.1, 2.0)},
+              {"table_centre", Vector({-0.55, 0.0}, "table centre (x, y) in the world (m)", 2)},
+              {"table_size", Vector({0.40, 1.0}, "table depth (x) and width (y) (m)", 2)}});
+}
+
 }  // namespace
 
 cfg::NodePtr scenarioSchema() {
@@ -79,65 +143,10 @@ cfg::NodePtr scenarioSchema() {
             {"control_hz",
              Double(50.0, "control and PPS rate (Hz); must divide physics_hz", 1.0, 1000.0)},
             {"camera_hz", Double(30.0, "camera frame rate (Hz)", 1.0, 240.0)}})},
-      {"robot",
-       Map({{"urdf",
-             String("", "robot URDF (empty: the repository's models/icub/icub_upper_body.urdf)")},
-            {"profile", cfg::Optional(String("",
-                                             "robot profile: a name in models/robots (icub, "
-                                             "icub_models) or a .yaml file; absent: icub"))},
-            {"package_path",
-             cfg::Optional(String("",
-                                  "folders searched for the URDF's package:// meshes, "
-                                  "':'-separated, relative to this file; before "
-                                  "$PPSBED_PACKAGE_PATH and $ROS_PACKAGE_PATH"))},
-            {"position",
-             Vector({0.0, 0.0, 0.6}, "X_WR: the root frame's origin in the world (m)", 3)},
-            {"initial_joints_deg", OpenMap(Double(0.0, "joint value (deg)"),
-                                           "start configuration by joint: the URDF's name or "
-                                           "the role's in the robot profile (l_elbow, "
-                                           "neck_pitch); unnamed joints at 0 (clamped to "
-                                           "limits)")},
-            {"head", Map({{"neck_pitch_deg", Double(0.0, "neck pitch (deg)")},
-                          {"neck_roll_deg", Double(0.0, "neck roll (deg)")},
-                          {"neck_yaw_deg", Double(0.0, "neck yaw (deg)")},
-                          {"eyes_tilt_deg", Double(0.0, "eyes tilt (deg)")},
-                          {"version_deg", Double(0.0, "eye version (deg)")},
-                          {"vergence_deg", Double(0.0, "eye vergence (deg)", 0.0, 50.0)}},
-                         "fixed gaze of the run")}})},
+      {"robot", robotSchema()},
       {"human", sim::human::humanSchema()},
-      {"perception",
-       Map({{"keypoints", String("blazepose",
-                                 "blazepose (render → network → stereo), oracle2d (true 2D "
-                                 "keypoints → stereo) or oracle (true 3D keypoints, no rendering)",
-                                 {"blazepose", "oracle2d", "oracle"})},
-            {"profile", String("near_field",
-                               "camera perception: near_field (the keys below) or paper (the "
-                               "paper's: hand at the wrist, window mean, its limb rules, no "
-                               "plausibility stage); scenarios/perception_profile.hpp",
-                               {"near_field", "paper"})},
-            {"latency_s", Double(0.033, "perception latency in sim time (s)", 0.0, 2.0)},
-            {"valence", keypointValenceMap()},
-            {"obstacle_radius_m", Double(0.035, "radius of every obstacle sphere (m)", 0.0, 0.5)},
-            {"hold_s",
-             Double(0.2, "keep the last obstacles this long without new input (s)", 0.0, 10.0)},
-            {"oracle",
-             Map({{"noise_m", Double(0.0, "σ of the Gaussian 3D noise per axis (m)", 0.0, 1.0)},
-                  {"dropout",
-                   Double(0.0, "probability that a keypoint is missed in a frame", 0.0, 1.0)}},
-                 "the oracle backend (true 3D keypoints)")},
-            {"pose", without(core::keypoints::keypointsSchema(), {"backend", "latency_s"})},
-            {"stereo", core::stereo::stereoSchema()}})},
-      {"render",
-       Map({{"width", Int(320, "image width (px)", 16, 4096)},
-            {"height", Int(240, "image height (px)", 16, 4096)},
-            {"fx", Double(257.34, "focal length (px)", 1.0, 1e5)},
-            {"fy", Double(257.34, "focal length (px)", 1.0, 1e5)},
-            {"cx", Double(160.0, "principal point (px)")},
-            {"cy", Double(120.0, "principal point (px)")},
-            {"table", Bool(true, "a table between robot and human")},
-            {"table_height", Double(0.75, "table top height above the floor (m)", 0.1, 2.0)},
-            {"table_centre", Vector({-0.55, 0.0}, "table centre (x, y) in the world (m)", 2)},
-            {"table_size", Vector({0.40, 1.0}, "table depth (x) and width (y) (m)", 2)}})},
+      {"perception", perceptionSchema()},
+      {"render", renderSchema()},
       {"pps", core::pps::ppsConfigSchema()},
       {"control", controlSchema()},
       {"safety",

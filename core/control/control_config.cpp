@@ -22,6 +22,85 @@ Eigen::Vector3d vec3(const YAML::Node& n) {
   const auto v = n.as<std::vector<double>>();
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
+config::NodePtr avoidanceSchema() {
+  return Map({
+      {"law", String("normalized",
+                     "s = -J_C^T n_C V_C a (paper) or the same direction scaled so that "
+                     "V_C is the speed of C along -n_C (normalized)",
+                     {"normalized", "paper"})},
+      {"gain", Double(1.0,
+                      "V_C per unit activation: m/s (normalized) or rad/s per m/rad "
+                      "(paper)",
+                      0.0, 100.0)},
+      {"damping",
+       Double(0.02, "rho: regularises s where J_C^T n is small (m/rad; normalized)", 0.0, 1.0)},
+      {"activation_threshold", Double(0.2, "a_PPS above which a control point acts", 0.0, 1.0)},
+      {"activation_cap", Double(0.0,
+                                "cap of a_PPS in the law (0: none, as the paper; boosted parts "
+                                "reach 1 + valence)",
+                                0.0, 10.0)},
+      {"switch", String("ramp",
+                        "how the bounds switch on past the threshold: hard (paper), "
+                        "ramp (continuous over ramp_width) or hysteresis",
+                        {"ramp", "hard", "hysteresis"})},
+      {"ramp_width",
+       Double(0.05, "activation over which the ramp goes from nominal bounds to the law's", 1e-4,
+              1.0)},
+      {"ramp_speed_deg", Double(2.865,
+                                "ramp: |s_j| below which a joint's bound is reshaped in proportion "
+                                "(deg/s; keeps the bound continuous when s_j changes sign)",
+                                0.0, 100.0)},
+      {"attack_time",
+       Double(0.1, "ramp: the shortest time for the ramp factor to rise from 0 to 1 (s)", 0.001,
+              10.0)},
+      {"release_time",
+       Double(0.5, "ramp: the shortest time for the ramp factor to fall from 1 to 0 (s)", 0.001,
+              10.0)},
+      {"sign_hold",
+       Bool(true,
+            "ramp: a joint whose s_j turns over keeps its old direction, fading in "
+            "release_time, before it takes the new one (no flip of the joint's interval "
+            "for a sign change of a few periods)")},
+      {"hysteresis",
+       Double(0.05, "hysteresis: off below activation_threshold minus this", 0.0, 1.0)},
+  });
+}
+
+config::NodePtr ipoptSchema() {
+  return Map({
+      {"tol", Double(1e-3, "Ipopt tol", 1e-14, 1.0)},
+      {"constr_viol_tol", Double(1e-6, "Ipopt constr_viol_tol", 1e-14, 1.0)},
+      {"acceptable_iter", Int(0, "Ipopt acceptable_iter", 0, 1000)},
+      {"mu_strategy", String("adaptive", "Ipopt mu_strategy", {"adaptive", "monotone"})},
+      {"max_cpu_time_fraction",
+       Double(0.75, "Ipopt max_cpu_time as a fraction of T_S", 0.01, 1000.0)},
+      {"nlp_scaling_method", String("gradient-based", "Ipopt nlp_scaling_method",
+                                    {"gradient-based", "none", "equilibration-based"})},
+      {"hessian_approximation",
+       String("limited-memory", "Ipopt hessian_approximation", {"limited-memory", "exact"})},
+      {"new_application_per_solve",
+       Bool(true, "a new IpoptApplication every control period (released code)")},
+  });
+}
+
+config::NodePtr referenceSchema() {
+  return Map({
+      {"kind", String("static", "reference generator", {"static", "circle", "waypoints"})},
+      {"target", Vector({-0.3, -0.15, 0.1}, "static target, root frame (m)", 3)},
+      {"circle_radius", Double(0.08, "circle radius (m)", 0.0, 1.0)},
+      {"circle_frequency", Double(0.27, "circle frequency (Hz)", 0.0, 10.0)},
+      {"waypoints",
+       List(Map({
+                {"t", RequiredDouble("time after the start when it becomes the target (s)", 0.0)},
+                {"p", RequiredVector("position, root frame (m)", 3)},
+            }),
+            "waypoints, sorted by t")},
+      {"feedforward", Bool(true,
+                           "circle: its motion fed forward to the QP one step ahead (the "
+                           "filter smooths only its centre); false: the whole x_d filtered")},
+  });
+}
+
 }  // namespace
 
 config::NodePtr controllerSchema() {
@@ -53,52 +132,7 @@ config::NodePtr controllerSchema() {
                   "inwards",
                   3)},
           {"track_orientation", Bool(true, "false: position-only task")},
-          {"avoidance",
-           Map({
-               {"law", String("normalized",
-                              "s = -J_C^T n_C V_C a (paper) or the same direction scaled so that "
-                              "V_C is the speed of C along -n_C (normalized)",
-                              {"normalized", "paper"})},
-               {"gain", Double(1.0,
-                               "V_C per unit activation: m/s (normalized) or rad/s per m/rad "
-                               "(paper)",
-                               0.0, 100.0)},
-               {"damping",
-                Double(0.02, "rho: regularises s where J_C^T n is small (m/rad; normalized)", 0.0,
-                       1.0)},
-               {"activation_threshold",
-                Double(0.2, "a_PPS above which a control point acts", 0.0, 1.0)},
-               {"activation_cap",
-                Double(0.0,
-                       "cap of a_PPS in the law (0: none, as the paper; boosted parts "
-                       "reach 1 + valence)",
-                       0.0, 10.0)},
-               {"switch", String("ramp",
-                                 "how the bounds switch on past the threshold: hard (paper), "
-                                 "ramp (continuous over ramp_width) or hysteresis",
-                                 {"ramp", "hard", "hysteresis"})},
-               {"ramp_width",
-                Double(0.05, "activation over which the ramp goes from nominal bounds to the law's",
-                       1e-4, 1.0)},
-               {"ramp_speed_deg",
-                Double(2.865,
-                       "ramp: |s_j| below which a joint's bound is reshaped in proportion "
-                       "(deg/s; keeps the bound continuous when s_j changes sign)",
-                       0.0, 100.0)},
-               {"attack_time",
-                Double(0.1, "ramp: the shortest time for the ramp factor to rise from 0 to 1 (s)",
-                       0.001, 10.0)},
-               {"release_time",
-                Double(0.5, "ramp: the shortest time for the ramp factor to fall from 1 to 0 (s)",
-                       0.001, 10.0)},
-               {"sign_hold",
-                Bool(true,
-                     "ramp: a joint whose s_j turns over keeps its old direction, fading in "
-                     "release_time, before it takes the new one (no flip of the joint's interval "
-                     "for a sign change of a few periods)")},
-               {"hysteresis",
-                Double(0.05, "hysteresis: off below activation_threshold minus this", 0.0, 1.0)},
-           })},
+          {"avoidance", avoidanceSchema()},
           {"filter",
            Map({
                {"mode", String("target", "minimum-jerk filter on the target, the velocity, or off",
@@ -108,39 +142,8 @@ config::NodePtr controllerSchema() {
           {"linearize_at",
            String("commanded", "configuration the QP is linearised at", {"commanded", "measured"})},
           {"solver", String("active_set", "QP solver", {"active_set", "ipopt"})},
-          {"ipopt",
-           Map({
-               {"tol", Double(1e-3, "Ipopt tol", 1e-14, 1.0)},
-               {"constr_viol_tol", Double(1e-6, "Ipopt constr_viol_tol", 1e-14, 1.0)},
-               {"acceptable_iter", Int(0, "Ipopt acceptable_iter", 0, 1000)},
-               {"mu_strategy", String("adaptive", "Ipopt mu_strategy", {"adaptive", "monotone"})},
-               {"max_cpu_time_fraction",
-                Double(0.75, "Ipopt max_cpu_time as a fraction of T_S", 0.01, 1000.0)},
-               {"nlp_scaling_method", String("gradient-based", "Ipopt nlp_scaling_method",
-                                             {"gradient-based", "none", "equilibration-based"})},
-               {"hessian_approximation", String("limited-memory", "Ipopt hessian_approximation",
-                                                {"limited-memory", "exact"})},
-               {"new_application_per_solve",
-                Bool(true, "a new IpoptApplication every control period (released code)")},
-           })},
-          {"reference",
-           Map({
-               {"kind", String("static", "reference generator", {"static", "circle", "waypoints"})},
-               {"target", Vector({-0.3, -0.15, 0.1}, "static target, root frame (m)", 3)},
-               {"circle_radius", Double(0.08, "circle radius (m)", 0.0, 1.0)},
-               {"circle_frequency", Double(0.27, "circle frequency (Hz)", 0.0, 10.0)},
-               {"waypoints",
-                List(Map({
-                         {"t", RequiredDouble("time after the start when it becomes the target (s)",
-                                              0.0)},
-                         {"p", RequiredVector("position, root frame (m)", 3)},
-                     }),
-                     "waypoints, sorted by t")},
-               {"feedforward",
-                Bool(true,
-                     "circle: its motion fed forward to the QP one step ahead (the "
-                     "filter smooths only its centre); false: the whole x_d filtered")},
-           })},
+          {"ipopt", ipoptSchema()},
+          {"reference", referenceSchema()},
       },
       "reaching controller with whole-arm avoidance");
 }

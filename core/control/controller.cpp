@@ -124,6 +124,42 @@ ReachingController::ReachingController(const kinematics::RobotModel& robot, Cont
                                        const ArmSpec& arm)
     : params_(std::move(params)) {
   validateParams(params_);
+  makeArmChain(robot, arm);
+  elbow_index_ = 6;
+  forearm_part_ = params_.arm == Arm::kLeft ? SkinPart::kLeftForearm : SkinPart::kRightForearm;
+  hand_part_ = params_.arm == Arm::kLeft ? SkinPart::kLeftHand : SkinPart::kRightHand;
+
+  setJointLimits(arm);
+  n_ = params_.use_torso ? kChainJoints : kChainJoints - 3;
+  for (int j = 0; j < n_; ++j) idx_[j] = params_.use_torso ? j : j + 3;
+
+  kstate_ = kinematics::ChainState(chain_);
+  J_.resize(6, kChainJoints);
+  J_C_.resize(6, kChainJoints);
+  q_cmd_ = Eigen::VectorXd::Zero(kChainJoints).cwiseMax(q_lo_).cwiseMin(q_hi_);
+  q_lin_ = q_cmd_;
+  if (params_.use_default_orientation)
+    R_RD_ = defaultHandOrientation(params_.arm);
+  else if (params_.orientation_axis_angle.norm() > 0.0)
+    R_RD_ = Eigen::AngleAxisd(params_.orientation_axis_angle.norm(),
+                              params_.orientation_axis_angle.normalized())
+                .toRotationMatrix();
+  cables_ = shoulderCableConstraints();
+  reference_ = ReferenceGenerator(params_.reference);
+  target_filter_ = MinJerkFilter(3, params_.T_S, params_.trajectory_time);
+  velocity_filter_ = MinJerkFilter(n_, params_.T_S, params_.trajectory_time);
+  if (params_.solver == SolverKind::kIpopt)
+    solver_ = std::make_unique<IpoptQpSolver>(params_.ipopt);
+  else
+    solver_ = std::make_unique<ActiveSetQpSolver>();
+  qp_.resize(n_, params_.shoulder_cable_constraints ? 3 : 0);
+  sol_.x.setZero(n_);
+  x0_.setZero(n_);
+
+  initOutput();
+}
+
+void ReachingController::makeArmChain(const kinematics::RobotModel& robot, const ArmSpec& arm) {
   const std::string side = params_.arm == Arm::kLeft ? "left" : "right";
   const std::string& tip = arm.tip;
   for (const std::string& frame : {arm.base, tip, arm.forearm_frame})
@@ -151,10 +187,9 @@ ReachingController::ReachingController(const kinematics::RobotModel& robot, Cont
                          " of chain " + arm.base + " -> " + tip + " is '" + chain_.joint_names[k] +
                          "', expected '" + arm.joints[k] + "'");
   }
-  elbow_index_ = 6;
-  forearm_part_ = params_.arm == Arm::kLeft ? SkinPart::kLeftForearm : SkinPart::kRightForearm;
-  hand_part_ = params_.arm == Arm::kLeft ? SkinPart::kLeftHand : SkinPart::kRightHand;
+}
 
+void ReachingController::setJointLimits(const ArmSpec& arm) {
   q_lo_ = chain_.lower;
   q_hi_ = chain_.upper;
   if (params_.real_robot_limits)
@@ -170,33 +205,9 @@ ReachingController::ReachingController(const kinematics::RobotModel& robot, Cont
       throw ControlError("control.joint_limit_margin: joint '" + chain_.joint_names[k] +
                          "' has no range left between its limits");
   if (!arm.shoulder_cables) params_.shoulder_cable_constraints = false;
+}
 
-  n_ = params_.use_torso ? kChainJoints : kChainJoints - 3;
-  for (int j = 0; j < n_; ++j) idx_[j] = params_.use_torso ? j : j + 3;
-
-  kstate_ = kinematics::ChainState(chain_);
-  J_.resize(6, kChainJoints);
-  J_C_.resize(6, kChainJoints);
-  q_cmd_ = Eigen::VectorXd::Zero(kChainJoints).cwiseMax(q_lo_).cwiseMin(q_hi_);
-  q_lin_ = q_cmd_;
-  if (params_.use_default_orientation)
-    R_RD_ = defaultHandOrientation(params_.arm);
-  else if (params_.orientation_axis_angle.norm() > 0.0)
-    R_RD_ = Eigen::AngleAxisd(params_.orientation_axis_angle.norm(),
-                              params_.orientation_axis_angle.normalized())
-                .toRotationMatrix();
-  cables_ = shoulderCableConstraints();
-  reference_ = ReferenceGenerator(params_.reference);
-  target_filter_ = MinJerkFilter(3, params_.T_S, params_.trajectory_time);
-  velocity_filter_ = MinJerkFilter(n_, params_.T_S, params_.trajectory_time);
-  if (params_.solver == SolverKind::kIpopt)
-    solver_ = std::make_unique<IpoptQpSolver>(params_.ipopt);
-  else
-    solver_ = std::make_unique<ActiveSetQpSolver>();
-  qp_.resize(n_, params_.shoulder_cable_constraints ? 3 : 0);
-  sol_.x.setZero(n_);
-  x0_.setZero(n_);
-
+void ReachingController::initOutput() {
   out_.num_vars = n_;
   out_.chain_index = idx_;
   out_.q_lin = q_lin_;

@@ -178,6 +178,11 @@ class ReachingController {
   Eigen::Isometry3d handPose(const Eigen::VectorXd& q);
 
  private:
+  // The constructor's parts, in order.
+  void makeArmChain(const kinematics::RobotModel& robot, const ArmSpec& arm);
+  void setJointLimits(const ArmSpec& arm);
+  void initOutput();
+
   // The stages of step(), in order.
   bool inputsFinite(double t, const Eigen::VectorXd& q_measured,
                     std::span<const PpsPartReading> pps) const;

@@ -31,6 +31,63 @@ struct Options {
   bool procedural = false, face_robot = false;
 };
 
+// The scenario as `ppsbed run` reads it: its human, where its robot stands (robot.position,
+// X_WR; targets given in the root frame are placed through X_WR) and the robot's link frames
+// at its initial joints (targets may name a link, as in `run`). Without a file: the human
+// section's defaults.
+struct Setting {
+  YAML::Node resolved;
+  std::string base_dir;
+  Eigen::Isometry3d X_WR = human::defaultX_WR();
+  human::RobotFrames frames;
+};
+
+Setting settingOf(const Options& o) {
+  Setting st;
+  if (!o.file.empty()) {
+    const ppsbed::scenarios::Scenario s = ppsbed::scenarios::loadScenario(o.file);
+    st.resolved = ppsbed::scenarios::section(s, "human");
+    st.base_dir = s.base_dir;
+    st.X_WR = s.X_WR;
+    const auto robot = ppsbed::scenarios::loadRobot(s);  // the URDF through its profile
+    st.frames =
+        ppsbed::scenarios::robotFrames(robot, ppsbed::scenarios::initialConfiguration(robot, s));
+  } else {
+    static const cfg::NodePtr schema = cfg::Map({{"human", human::humanSchema()}});
+    YAML::Node wrapped;
+    wrapped["human"] = YAML::Node(YAML::NodeType::Map);
+    st.resolved = cfg::resolve(*schema, wrapped, "<defaults>")["human"];
+  }
+  return st;
+}
+
+human::Mannequin loadBody(const human::MannequinSpec& spec) {
+  try {
+    return human::Mannequin::load(spec);
+  } catch (const cfg::ConfigError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // a missing or unreadable body file is bad input
+    throw ppsbed::cli::UsageError(std::string("human: ") + e.what());
+  }
+}
+
+// The --bvh clip, placed at the human section's position and heading.
+std::unique_ptr<human::Motion> clipMotion(const Options& o, const Setting& st,
+                                          const human::Mannequin& body) {
+  Eigen::Isometry3d X_WH0 = Eigen::Isometry3d::Identity();
+  const auto p = st.resolved["position"];
+  X_WH0.translation() = Eigen::Vector3d(p[0].as<double>(), p[1].as<double>(), p[2].as<double>());
+  X_WH0.linear() = Eigen::AngleAxisd(st.resolved["heading_deg"].as<double>() * M_PI / 180,
+                                     Eigen::Vector3d::UnitZ())
+                       .toRotationMatrix();
+  try {
+    return human::makeBvhMotion(o.bvh, body.skeleton(), X_WH0, 0.0, 0.0, 1.0, false, o.bone_map,
+                                o.face_robot ? &st.X_WR : nullptr);
+  } catch (const cfg::ConfigError& e) {
+    throw ppsbed::cli::UsageError(std::string("human --bvh: ") + e.what());
+  }
+}
+
 void run(const Options& o) {
   if (!o.fit_rig.empty()) {
     const human::RawMesh mesh = human::loadMakeHumanMesh(human::findMakeHumanMesh());
@@ -44,28 +101,8 @@ void run(const Options& o) {
   if (o.file.empty() && o.bvh.empty())
     throw ppsbed::cli::UsageError(
         "human: give a scenario FILE.yaml (with a human: section) or --bvh CLIP.bvh");
-  // The scenario as `ppsbed run` reads it: its human, where its robot stands (robot.
-  // position, X_WR; targets given in the root frame are placed through X_WR) and the robot's
-  // link frames at its initial joints (targets may name a link, as in `run`).
-  YAML::Node resolved;
-  std::string base_dir;
-  Eigen::Isometry3d X_WR = human::defaultX_WR();
-  human::RobotFrames frames;
-  if (!o.file.empty()) {
-    const ppsbed::scenarios::Scenario s = ppsbed::scenarios::loadScenario(o.file);
-    resolved = ppsbed::scenarios::section(s, "human");
-    base_dir = s.base_dir;
-    X_WR = s.X_WR;
-    const auto robot = ppsbed::scenarios::loadRobot(s);  // the URDF through its profile
-    frames =
-        ppsbed::scenarios::robotFrames(robot, ppsbed::scenarios::initialConfiguration(robot, s));
-  } else {
-    static const cfg::NodePtr schema = cfg::Map({{"human", human::humanSchema()}});
-    YAML::Node wrapped;
-    wrapped["human"] = YAML::Node(YAML::NodeType::Map);
-    resolved = cfg::resolve(*schema, wrapped, "<defaults>")["human"];
-  }
-  human::MannequinSpec spec = human::mannequinSpec(resolved, o.file, base_dir);
+  const Setting st = settingOf(o);
+  human::MannequinSpec spec = human::mannequinSpec(st.resolved, o.file, st.base_dir);
   if (!o.bone_map.empty() && !std::filesystem::is_regular_file(o.bone_map))
     throw ppsbed::cli::UsageError("human --bone-map: expected a bone map file, got no file '" +
                                   o.bone_map + "'");
@@ -73,33 +110,11 @@ void run(const Options& o) {
     throw ppsbed::cli::UsageError("human --face-robot: expected --bvh CLIP.bvh with it");
   if (!o.bone_map.empty() && o.bvh.empty()) spec.bone_map_path = o.bone_map;
   if (o.procedural) spec.kind = human::ModelKind::kProcedural;
-  auto load = [&] {
-    try {
-      return human::Mannequin::load(spec);
-    } catch (const cfg::ConfigError&) {
-      throw;
-    } catch (const std::runtime_error& e) {  // a missing or unreadable body file is bad input
-      throw ppsbed::cli::UsageError(std::string("human: ") + e.what());
-    }
-  };
-  human::Mannequin body = load();
-  std::unique_ptr<human::Motion> motion;
-  if (!o.bvh.empty()) {
-    Eigen::Isometry3d X_WH0 = Eigen::Isometry3d::Identity();
-    const auto p = resolved["position"];
-    X_WH0.translation() = Eigen::Vector3d(p[0].as<double>(), p[1].as<double>(), p[2].as<double>());
-    X_WH0.linear() = Eigen::AngleAxisd(resolved["heading_deg"].as<double>() * M_PI / 180,
-                                       Eigen::Vector3d::UnitZ())
-                         .toRotationMatrix();
-    try {
-      motion = human::makeBvhMotion(o.bvh, body.skeleton(), X_WH0, 0.0, 0.0, 1.0, false, o.bone_map,
-                                    o.face_robot ? &X_WR : nullptr);
-    } catch (const cfg::ConfigError& e) {
-      throw ppsbed::cli::UsageError(std::string("human --bvh: ") + e.what());
-    }
-  } else {
-    motion = human::makeMotion(resolved, body.skeleton(), o.file, base_dir, X_WR, frames);
-  }
+  human::Mannequin body = loadBody(spec);
+  const std::unique_ptr<human::Motion> motion =
+      !o.bvh.empty() ? clipMotion(o, st, body)
+                     : human::makeMotion(st.resolved, body.skeleton(), o.file, st.base_dir, st.X_WR,
+                                         st.frames);
   human::HumanPose pose;
   human::MotionStatus status;
   motion->poseAt(o.at, pose, &status);
@@ -109,7 +124,7 @@ void run(const Options& o) {
   out["frame"] = "root";
   out["model"] = spec.kind == human::ModelKind::kProcedural ? "procedural" : body.source();
   nlohmann::ordered_json kp;
-  const Eigen::Isometry3d X_RW = X_WR.inverse();
+  const Eigen::Isometry3d X_RW = st.X_WR.inverse();
   for (int k = 0; k < ppsbed::core::kNumKeypoints; ++k) {
     const Eigen::Vector3d p = X_RW * body.keypoints_W()[k];
     kp[std::string(ppsbed::core::kKeypointNames[k])] = {p.x(), p.y(), p.z()};
