@@ -1,9 +1,3 @@
-# Git revision for summary.json (at configure time).
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short HEAD
-                OUTPUT_VARIABLE PPSBED_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PPSBED_GIT_REVISION)
-  set(PPSBED_GIT_REVISION unknown)
-endif()
 ppsbed_add_module(scenarios
   SOURCES scenario.cpp skin_taxels.cpp anatomical_truth.cpp perception_profile.cpp runner.cpp robot_frames.cpp run_setup.cpp run_stages.cpp run_summary.cpp oracle_perception.cpp video_frame.cpp frame_perception.cpp perception_log.cpp serial_worker.cpp bookkeeping.cpp run_log.cpp episodes.cpp atomic_file.cpp safety.cpp power_force.cpp stop_request.cpp run_status.cpp
   DEPS ppsbed::control ppsbed::robot ppsbed::pps ppsbed::keypoints ppsbed::stereo ppsbed::human ppsbed::clearance
@@ -12,7 +6,15 @@ ppsbed_add_module(scenarios
         stop_request_test.cpp run_status_test.cpp anatomical_truth_test.cpp perception_profile_test.cpp
         robot_profile_acceptance_test.cpp skin_taxels_test.cpp skin_taxels_badinput_test.cpp scenario_test.cpp
   LABELS integration)
-target_compile_definitions(ppsbed_scenarios PRIVATE PPSBED_GIT_REVISION="${PPSBED_GIT_REVISION}")
+# The git revision for summary.json, found at every build (git_revision.cmake).
+add_custom_target(ppsbed_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.hpp
+  COMMENT "git revision for summary.json")
+add_dependencies(ppsbed_scenarios ppsbed_git_revision)
+target_include_directories(ppsbed_scenarios PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The parts of the runner that need no renderer, network or whole run (atomic files, the
 # worker thread, a frame's perception on analytic stereo scenes, the bookkeeping): their own

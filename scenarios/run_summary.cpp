@@ -6,11 +6,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "git_revision.hpp"  // generated at build time: scenarios/git_revision.cmake
 #include "scenarios/run_stages.hpp"
-
-#ifndef PPSBED_GIT_REVISION
-#define PPSBED_GIT_REVISION "unknown"
-#endif
 
 namespace ppsbed::scenarios {
 namespace fs = std::filesystem;

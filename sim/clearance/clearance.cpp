@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/import/checked_import.hpp"
+
 namespace ppsbed::sim::clearance {
 namespace {
 
@@ -122,13 +124,14 @@ std::optional<RobotPart> robotPartOfLink(const std::string& n) {
   return std::nullopt;
 }
 
-// The vertices of a mesh file, scaled (empty if assimp cannot read it).
+// The vertices of a mesh file, scaled. Read within sim/import's limits, as the world and the
+// renderer read the same file; throws core::InputError naming it.
 std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer imp;
-  const aiScene* scene =
-      imp.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene = import::importChecked(
+      imp, path, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices,
+      import::robotMeshRules());
   std::vector<Eigen::Vector3d> out;
-  if (!scene) return out;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i)
     for (unsigned v = 0; v < scene->mMeshes[i]->mNumVertices; ++v) {
       const aiVector3D& p = scene->mMeshes[i]->mVertices[v];
@@ -137,27 +140,19 @@ std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::
   return out;
 }
 
-std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot, int* skipped,
+std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot,
                                     const LinkParts& parts) {
   std::vector<RobotShape> shapes;
-  int n_skipped = 0;
   for (int l = 0; l < static_cast<int>(robot.links.size()); ++l) {
     const auto listed = parts.find(robot.links[l].name);
     const auto part = listed != parts.end() ? listed->second : robotPartOfLink(robot.links[l].name);
     if (!part) continue;
     for (const auto& g : robot.links[l].collisions) {
       RobotShape s{*part, l, g.type, g.size, g.X_LG, {}};
-      if (g.type == GeometryType::kMesh) {
-        s.hull = meshVertices(g.mesh_path, g.mesh_scale);
-        if (s.hull.empty()) {
-          ++n_skipped;
-          continue;
-        }
-      }
+      if (g.type == GeometryType::kMesh) s.hull = meshVertices(g.mesh_path, g.mesh_scale);
       shapes.push_back(std::move(s));
     }
   }
-  if (skipped) *skipped = n_skipped;
   return shapes;
 }
 
@@ -182,17 +177,8 @@ ClearanceProbe::ClearanceProbe(std::vector<RobotShape> shapes)
     }
 }
 
-ClearanceProbe::ClearanceProbe(std::pair<std::vector<RobotShape>, int> shapes_and_skipped)
-    : ClearanceProbe(std::move(shapes_and_skipped.first)) {
-  skipped_ = shapes_and_skipped.second;
-}
-
 ClearanceProbe::ClearanceProbe(const core::kinematics::RobotModel& robot, const LinkParts& parts)
-    : ClearanceProbe([&robot, &parts] {
-        int skipped = 0;
-        auto shapes = robotShapes(robot, &skipped, parts);
-        return std::pair{std::move(shapes), skipped};
-      }()) {}
+    : ClearanceProbe(robotShapes(robot, parts)) {}
 
 ClearanceProbe::~ClearanceProbe() = default;
 ClearanceProbe::ClearanceProbe(ClearanceProbe&&) noexcept = default;

@@ -4,9 +4,10 @@
 // penetration; double-precision Bullet). Frame W, metres; negative distance = penetration.
 //
 // Robot geometry: the URDF <collision> boxes, cylinders and spheres of each link, and
-// meshes as the convex hull of their vertices (read by assimp; a conservative stand-in
-// for a non-convex mesh; meshes that cannot be read are skipped and counted in
-// `skipped()`). Links are grouped into RobotParts by name:
+// meshes as the convex hull of their vertices (read by assimp through sim/import's checks; a
+// conservative stand-in for a non-convex mesh; a mesh that cannot be read is a
+// core::InputError naming it: a clearance without it would be too large). Links are grouped
+// into RobotParts by name:
 //   l_hand      : l_hand, l_wrist_*, l_palm, l_hand_*       (and r_ likewise)
 //   l_forearm   : l_forearm*, l_elbow_*
 //   l_upper_arm : l_upper_arm, l_shoulder_*
@@ -48,9 +49,9 @@ std::optional<RobotPart> robotPartOfLink(const std::string& link_name);
 using LinkParts = std::map<std::string, RobotPart>;
 
 // The collision shapes of a robot model, grouped into parts: a link in `parts` belongs to
-// that part, the others by the naming rule (unreadable meshes skipped).
+// that part, the others by the naming rule. Throws core::InputError for a mesh it cannot read.
 std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot,
-                                    int* skipped = nullptr, const LinkParts& parts = {});
+                                    const LinkParts& parts = {});
 
 class ClearanceProbe {
  public:
@@ -73,16 +74,13 @@ class ClearanceProbe {
   // The smallest distance over all pairs (invalid if the robot has no shape).
   const ClearanceSample& minimum() const { return samples_[min_index_]; }
   const std::vector<RobotShape>& shapes() const { return shapes_; }
-  int skipped() const { return skipped_; }
 
  private:
-  ClearanceProbe(std::pair<std::vector<RobotShape>, int> shapes_and_skipped);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<RobotShape> shapes_;
   std::vector<ClearanceSample> samples_;
   int min_index_ = 0;
-  int skipped_ = 0;
 };
 
 // Distance between two shapes alone (one GJK/EPA query), witness points in W. For tests

@@ -2,10 +2,14 @@
 // capsule–sphere, penetration, and the grouping of shapes into robot parts.
 #include "sim/clearance/clearance.hpp"
 
+#include "core/input/input_error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 namespace ppsbed::sim::clearance {
@@ -234,12 +238,39 @@ TEST(LinkNames, AProfilesPartsAssignLinksTheRuleDoesNotKnow) {
   EXPECT_EQ(by_rule[0].part, RobotPart::kLeftHand);
   const LinkParts parts = {{"gripper_base", RobotPart::kRightHand},
                            {"l_hand", RobotPart::kLeftForearm}};
-  const auto shapes = robotShapes(robot, nullptr, parts);
+  const auto shapes = robotShapes(robot, parts);
   ASSERT_EQ(shapes.size(), 2u) << "base_plate is in no part";
   EXPECT_EQ(shapes[0].part, RobotPart::kRightHand);
   EXPECT_EQ(shapes[0].link, 0);
   EXPECT_EQ(shapes[1].part, RobotPart::kLeftForearm);
   EXPECT_EQ(shapes[1].link, 1);
+}
+
+// A collision mesh the clearance cannot read stops it with the file's name: skipping the
+// shape would make every distance to that link too large, silently.
+TEST(LinkNames, AnUnreadableCollisionMeshIsAnErrorNamingItNotASkippedShape) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bad_mesh";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "l_hand.stl").string();
+  std::ofstream(path) << "solid nothing here\nfacet normal\n";  // not an STL assimp can read
+  core::kinematics::RobotModel robot;
+  core::kinematics::Link l;
+  l.name = "l_hand";
+  core::kinematics::Geometry g;
+  g.type = core::kinematics::GeometryType::kMesh;
+  g.mesh_path = path;
+  g.mesh_scale = Eigen::Vector3d::Ones();
+  l.collisions.push_back(g);
+  robot.links.push_back(l);
+  try {
+    robotShapes(robot);
+    ADD_FAILURE() << "expected core::InputError for " << path << ", got shapes";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  g.mesh_path = (dir / "missing.obj").string();
+  robot.links[0].collisions[0] = g;
+  EXPECT_THROW(robotShapes(robot), core::InputError);
 }
 
 TEST(Probe, MinimumPerPartPairOverShapes) {

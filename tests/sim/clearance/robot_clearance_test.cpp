@@ -62,7 +62,6 @@ TEST(RobotClearance, IcubAgainstTheMannequin) {
                                                     "/models/icub/icub_upper_body.urdf");
   ClearanceProbe probe(robot);
   ASSERT_FALSE(probe.shapes().empty());
-  EXPECT_EQ(probe.skipped(), 0);
   // Every robot part has geometry.
   for (int r = 0; r < kNumRobotParts; ++r) {
     bool found = false;
