@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -63,6 +64,7 @@ void record(const fs::path& dir, bool parallel) {
   SafetyParams safety;
   double clearance_s = 0, log_s = 0;
   const std::string link = "l_hand";
+  const auto start = std::chrono::steady_clock::now();
   {
     Bookkeeping b(probe, log, timing, joints, safety, 1, parallel, clearance_s, log_s);
     for (int i = 0; i < kTicks; ++i) {
@@ -88,10 +90,16 @@ void record(const fs::path& dir, bool parallel) {
     }
     b.drain();
   }
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timing.commit();
   log.finish(kTicks * 0.02);
-  EXPECT_GE(clearance_s, 0.0);
-  EXPECT_GE(log_s, 0.0);
+  // The two parts' wall times: each did work in every period, on one thread at a time, so
+  // each is positive and within the whole block's wall time.
+  EXPECT_GT(clearance_s, 0.0) << "expected the clearance part's wall time accumulated";
+  EXPECT_LE(clearance_s, elapsed_s) << "expected within the block's " << elapsed_s << " s";
+  EXPECT_GT(log_s, 0.0) << "expected the log part's wall time accumulated";
+  EXPECT_LE(log_s, elapsed_s) << "expected within the block's " << elapsed_s << " s";
 }
 
 TEST(Bookkeeping, ClearanceMarginContactsAndTimingMatchTheClosedForms) {
