@@ -47,7 +47,7 @@ def value(row, key):
 
 
 def draw(rows, out, dpi):
-    fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.2))
+    fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.8))
     for name, keypoints, colour in GROUPS:
         for i, k in enumerate(keypoints):
             sel = sorted((r for r in rows if r["keypoint"] == k), key=lambda r: float(r["range_lo_m"]))
@@ -61,21 +61,32 @@ def draw(rows, out, dpi):
                          ls=":" if i == 0 else "-.")
             axes[1].plot(x, [100 * value(r, "dropout") for r in sel], **style)
             axes[2].plot(x, [value(r, "error2d_median_px") for r in sel], **style)
-    axes[0].plot([0.5, 1.2], [0.05, 0.05], color="k", lw=1.2, label="hand target (median)")
+    axes[0].plot([0.5, 1.2], [0.05, 0.05], color="k", lw=1.2,
+                 label="hand target: median ≤ 5 cm at ≥ 0.5 m, ≤ 10 cm at 0.3–0.5 m (left)")
     axes[0].plot([0.3, 0.5], [0.10, 0.10], color="k", lw=1.2)
-    axes[0].axhline(0.25, color="tab:red", lw=0.8, ls="--", label="p99 bound 0.25 m")
-    axes[0].set_ylabel("3D error of passed keypoints (m): median, p95 thin")
+    axes[0].axhline(0.25, color="tab:red", lw=0.8, ls="--",
+                    label="bound on the pooled p99: 0.25 m (left)")
+    axes[0].set_ylabel("3D error (m): median, p95 thin")
     axes[0].set_ylim(0, 0.3)
-    axes[1].plot([0.5, 1.2], [20, 20], color="k", lw=1.2, label="hand target")
+    axes[1].plot([0.5, 1.2], [20, 20], color="k", lw=1.2,
+                 label="hand target: ≤ 20 % at ≥ 0.5 m")
     axes[1].set_ylabel("dropout (%)")
     axes[1].set_ylim(0, 100)
     axes[2].set_ylabel("2D error, median (px)")
     for ax in axes:
         ax.set_xlabel("true range from the left eye (m, bin centre)")
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7, ncol=2)
+    axes[0].set_title("3D error of the keypoints passed to the PPS", fontsize=10)
+    axes[1].set_title("dropout: visible, not passed", fontsize=10)
+    axes[2].set_title("2D error of the network's keypoint", fontsize=10)
+    # One legend for the keypoints and the bounds, below the panels (inside the left panel
+    # it covered the curves).
+    labelled = [h for h in axes[0].get_lines() if not h.get_label().startswith("_")]
+    fig.legend(handles=labelled, fontsize=8, ncol=6, loc="lower center", frameon=False)
+    axes[1].legend(handles=[h for h in axes[1].get_lines() if h.get_label().startswith("hand")],
+                   fontsize=7, loc="upper right")
     fig.suptitle("perception benchmark: anatomical truth, keypoints passed to the PPS")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     partial = out[:-4] + ".partial.png"
     fig.savefig(partial, dpi=dpi)
     plt.close(fig)
