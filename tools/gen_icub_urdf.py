@@ -309,38 +309,40 @@ def write_obj(path, parts, X_RL):
         f.write("\n".join(lines + vs + ns + fs) + "\n")
 
 
-def main():
-    m = build()
-    P = {k: v[:3, 3] for k, v in m.X_RL0.items()}
-    WHITE = (0.88, 0.88, 0.86, 1.0)
-    GREY = (0.35, 0.36, 0.38, 1.0)
-    DARK = (0.18, 0.18, 0.2, 1.0)
-    vis = {}      # link -> (rgba, [parts])
-    col = {}      # link -> list of ("box"|"cylinder"|"sphere", X_R_geom(4x4), size)
+WHITE = (0.88, 0.88, 0.86, 1.0)
+GREY = (0.35, 0.36, 0.38, 1.0)
+DARK = (0.18, 0.18, 0.2, 1.0)
 
-    def seg_frame(p0, p1):
-        p0, p1 = np.asarray(p0), np.asarray(p1)
-        w = (p1 - p0) / np.linalg.norm(p1 - p0)
-        u = np.cross(w, [1, 0, 0] if abs(w[0]) < 0.9 else [0, 1, 0]); u /= np.linalg.norm(u)
-        v = np.cross(w, u)
-        T = np.eye(4); T[:3, :3] = np.column_stack([u, v, w]); T[:3, 3] = (p0 + p1) / 2
-        return T, np.linalg.norm(p1 - p0)
 
-    def add_cyl_col(link, p0, p1, r):
-        T, L = seg_frame(p0, p1)
-        col.setdefault(link, []).append(("cylinder", T, (r, L)))
+def seg_frame(p0, p1):
+    """A frame whose z axis runs from p0 to p1, at their midpoint, and their distance."""
+    p0, p1 = np.asarray(p0), np.asarray(p1)
+    w = (p1 - p0) / np.linalg.norm(p1 - p0)
+    u = np.cross(w, [1, 0, 0] if abs(w[0]) < 0.9 else [0, 1, 0]); u /= np.linalg.norm(u)
+    v = np.cross(w, u)
+    T = np.eye(4); T[:3, :3] = np.column_stack([u, v, w]); T[:3, 3] = (p0 + p1) / 2
+    return T, np.linalg.norm(p1 - p0)
 
+
+def add_cyl_col(col, link, p0, p1, r):
+    """A collision cylinder of radius r from p0 to p1 (root frame at q = 0) for link."""
+    T, L = seg_frame(p0, p1)
+    col.setdefault(link, []).append(("cylinder", T, (r, L)))
+
+
+def torso_and_head(P, vis, col):
+    """The torso, neck, head and eyes: visual parts into vis, collision shapes into col."""
     # Torso / waist.
     vis["torso_1"] = (GREY, [mesh_cylinder([0, 0, -0.06], [0, 0, 0.04], 0.045)])
     vis["torso_2"] = (GREY, [mesh_cylinder([0.0, 0, 0.03], [0.0, 0, 0.06], 0.05)])
-    add_cyl_col("torso_1", [0, 0, -0.06], [0, 0, 0.04], 0.045)
+    add_cyl_col(col, "torso_1", [0, 0, -0.06], [0, 0, 0.04], 0.045)
     chest_c = np.array([0.005, 0.0, 0.125])
     vis["chest"] = (WHITE, [mesh_ellipsoid(chest_c, (0.065, 0.095, 0.095)),
                              mesh_cylinder([0.005, -0.085, 0.175], [0.005, 0.085, 0.175], 0.035)])
     Tc = np.eye(4); Tc[:3, 3] = chest_c
     col["chest"] = [("box", Tc, (0.13, 0.19, 0.19))]
     # Neck and head.
-    neck0 = P["neck_1"]; head_p = P["head"]
+    neck0 = P["neck_1"]
     vis["neck_1"] = (DARK, [mesh_cylinder([neck0[0], 0, 0.215], [neck0[0], 0, 0.26], 0.018)])
     vis["neck_2"] = (DARK, [mesh_cylinder([neck0[0], 0, 0.25], [neck0[0], 0, 0.29], 0.015)])
     eye_x = P["l_eye_camera"][0]
@@ -348,19 +350,22 @@ def main():
     vis["head"] = (WHITE, [mesh_ellipsoid(head_c, (0.066, 0.07, 0.075))])
     Th = np.eye(4); Th[:3, 3] = head_c
     col["head"] = [("sphere", Th, (0.07,))]
-    add_cyl_col("neck_1", [neck0[0], 0, 0.215], [neck0[0], 0, 0.29], 0.018)
+    add_cyl_col(col, "neck_1", [neck0[0], 0, 0.215], [neck0[0], 0, 0.29], 0.018)
     for s in ("l", "r"):
         e = P[s + "_eye_camera"]
         # Eye ball as a short dark cylinder around the optical axis, behind the camera centre.
         vis[s + "_eye"] = (DARK, [mesh_cylinder(e + np.array([0.004, 0, 0]), e + np.array([0.014, 0, 0]), 0.013)])
-    # Arms: shoulder, upper arm, elbow, forearm, hand (arms hang down at q = 0).
+
+
+def arms(m, P, vis, col):
+    """Shoulder, upper arm, elbow, forearm and hand of both arms (hanging down at q = 0)."""
     for s in ("l", "r"):
         sy = 1 if s == "r" else -1
         sh = P[s + "_shoulder_2"]; el = P[s + "_elbow_1"]; wr = P[s + "_forearm_skin"]
         vis[s + "_shoulder_1"] = (DARK, [mesh_cylinder(sh + [0, -sy * 0.03, 0], sh + [0, -sy * 0.005, 0], 0.031)])
         vis[s + "_shoulder_2"] = (GREY, [mesh_ellipsoid(sh, (0.033, 0.033, 0.033))])
         vis[s + "_upper_arm"] = (WHITE, [mesh_cylinder(sh + [0, 0, -0.02], el + [0, 0, 0.015], 0.031, 0.027)])
-        add_cyl_col(s + "_upper_arm", sh + [0, 0, -0.02], el + [0, 0, 0.015], 0.031)
+        add_cyl_col(col, s + "_upper_arm", sh + [0, 0, -0.02], el + [0, 0, 0.015], 0.031)
         vis[s + "_elbow_1"] = (GREY, [mesh_ellipsoid(el, (0.03, 0.03, 0.03))])
         # Forearm cover: elliptic cylinder in the forearm_skin frame (axis along y, centre
         # line x = 0, z = 0.005, semi-axes 0.032 (x), 0.038 (z), y from ∓0.005 to ∓0.141).
@@ -382,6 +387,84 @@ def main():
         Tb = Xp.copy(); Tb[:3, 3] = Xp[:3, 3] + Xp[:3, :3] @ ((lo + fhi) / 2 * [1, 1, 0] + [0, 0, (lo[2] + hi[2]) / 2])
         col[s + "_hand"] = [("box", Tb, (fhi[0] - lo[0], hi[1] - lo[1], 0.022))]
 
+
+
+def inertial_xml(link, X_LR, col):
+    """The link's <inertial> (None for a massless link): the inertia of a solid box around its
+    first collision shape (or a 5 cm cube), at its centre."""
+    key = link[2:] if link[:2] in ("l_", "r_") else link
+    mass = MASS.get(key, 0.0)
+    if mass <= 0:
+        return None
+    shapes = col.get(link, [])
+    if shapes:
+        kind, T, size = shapes[0]
+        if kind == "box":
+            dims = np.array(size)
+        elif kind == "cylinder":
+            dims = np.array([2 * size[0], 2 * size[0], size[1]])
+        else:
+            dims = np.array([2 * size[0]] * 3)
+        X_LI = X_LR @ T
+    else:
+        dims = np.array([0.05, 0.05, 0.05]); X_LI = np.eye(4)
+    Ixx = mass / 12 * (dims[1] ** 2 + dims[2] ** 2)
+    Iyy = mass / 12 * (dims[0] ** 2 + dims[2] ** 2)
+    Izz = mass / 12 * (dims[0] ** 2 + dims[1] ** 2)
+    return ('    <inertial>%s<mass value="%s"/><inertia ixx="%s" ixy="0" ixz="0" iyy="%s" iyz="0" izz="%s"/></inertial>'
+            % (origin_xml(X_LI), fmt(mass), fmt(Ixx), fmt(Iyy), fmt(Izz)))
+
+
+def link_xml(link, m, vis, col, materials):
+    """The lines of one <link>: inertial, visual (its OBJ written), collisions."""
+    xml = ['  <link name="%s">' % link]
+    X_LR = np.linalg.inv(m.X_RL0[link])
+    inertial = inertial_xml(link, X_LR, col)
+    if inertial is not None:
+        xml.append(inertial)
+    if link in vis:
+        rgba, parts = vis[link]
+        fname = "%s.obj" % link
+        write_obj(os.path.join(MESH_DIR, fname), parts, m.X_RL0[link])
+        mat = "ppsbed_%d_%d_%d" % tuple(int(round(c * 100)) for c in rgba[:3])
+        materials[mat] = rgba
+        xml.append('    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/%s"/></geometry>'
+                   '<material name="%s"><color rgba="%s %s %s %s"/></material></visual>' % ((fname, mat) + tuple(fmt(c) for c in rgba)))
+    for kind, T, size in col.get(link, []):
+        X = X_LR @ T
+        if kind == "box":
+            g = '<box size="%s %s %s"/>' % tuple(fmt(v) for v in size)
+        elif kind == "cylinder":
+            g = '<cylinder radius="%s" length="%s"/>' % (fmt(size[0]), fmt(size[1]))
+        else:
+            g = '<sphere radius="%s"/>' % fmt(size[0])
+        xml.append('    <collision>%s<geometry>%s</geometry></collision>' % (origin_xml(X), g))
+    xml.append('  </link>')
+    return xml
+
+
+def joint_xml(j):
+    """The lines of one <joint>."""
+    xml = []
+    xml.append('  <joint name="%s" type="%s">' % (j["name"], j["kind"]))
+    xml.append('    <parent link="%s"/><child link="%s"/>' % (j["parent"], j["child"]))
+    xml.append('    ' + origin_xml(j["T"]))
+    if j["kind"] == "revolute":
+        xml.append('    <axis xyz="0 0 1"/>')
+        xml.append('    <limit lower="%s" upper="%s" velocity="%s" effort="%s"/>'
+                   % (fmt(j["lo"]), fmt(j["hi"]), fmt(VELOCITY_LIMIT), fmt(EFFORT_LIMIT)))
+    xml.append('  </joint>')
+    return xml
+
+
+def main():
+    m = build()
+    P = {k: v[:3, 3] for k, v in m.X_RL0.items()}
+    vis = {}  # link -> (rgba, [parts])
+    col = {}  # link -> list of ("box"|"cylinder"|"sphere", X_R_geom(4x4), size)
+    torso_and_head(P, vis, col)
+    arms(m, P, vis, col)
+
     os.makedirs(MESH_DIR, exist_ok=True)
     xml = ['<?xml version="1.0"?>',
            '<!-- iCub upper body for ppsbed. GENERATED by tools/gen_icub_urdf.py from the DH tables',
@@ -389,56 +472,9 @@ def main():
            '<robot name="icub_upper_body">']
     materials = {}
     for link in m.links:
-        xml.append('  <link name="%s">' % link)
-        key = link[2:] if link[:2] in ("l_", "r_") else link
-        mass = MASS.get(key, 0.0)
-        X_LR = np.linalg.inv(m.X_RL0[link])
-        if mass > 0:
-            # Inertia of a solid box around the collision shape (or a 5 cm cube), at its centre.
-            shapes = col.get(link, [])
-            if shapes:
-                kind, T, size = shapes[0]
-                if kind == "box":
-                    dims = np.array(size)
-                elif kind == "cylinder":
-                    dims = np.array([2 * size[0], 2 * size[0], size[1]])
-                else:
-                    dims = np.array([2 * size[0]] * 3)
-                X_LI = X_LR @ T
-            else:
-                dims = np.array([0.05, 0.05, 0.05]); X_LI = np.eye(4)
-            Ixx = mass / 12 * (dims[1] ** 2 + dims[2] ** 2)
-            Iyy = mass / 12 * (dims[0] ** 2 + dims[2] ** 2)
-            Izz = mass / 12 * (dims[0] ** 2 + dims[1] ** 2)
-            xml.append('    <inertial>%s<mass value="%s"/><inertia ixx="%s" ixy="0" ixz="0" iyy="%s" iyz="0" izz="%s"/></inertial>'
-                       % (origin_xml(X_LI), fmt(mass), fmt(Ixx), fmt(Iyy), fmt(Izz)))
-        if link in vis:
-            rgba, parts = vis[link]
-            fname = "%s.obj" % link
-            write_obj(os.path.join(MESH_DIR, fname), parts, m.X_RL0[link])
-            mat = "ppsbed_%d_%d_%d" % tuple(int(round(c * 100)) for c in rgba[:3])
-            materials[mat] = rgba
-            xml.append('    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/%s"/></geometry>'
-                       '<material name="%s"><color rgba="%s %s %s %s"/></material></visual>' % ((fname, mat) + tuple(fmt(c) for c in rgba)))
-        for kind, T, size in col.get(link, []):
-            X = X_LR @ T
-            if kind == "box":
-                g = '<box size="%s %s %s"/>' % tuple(fmt(v) for v in size)
-            elif kind == "cylinder":
-                g = '<cylinder radius="%s" length="%s"/>' % (fmt(size[0]), fmt(size[1]))
-            else:
-                g = '<sphere radius="%s"/>' % fmt(size[0])
-            xml.append('    <collision>%s<geometry>%s</geometry></collision>' % (origin_xml(X), g))
-        xml.append('  </link>')
+        xml += link_xml(link, m, vis, col, materials)
     for j in m.joints:
-        xml.append('  <joint name="%s" type="%s">' % (j["name"], j["kind"]))
-        xml.append('    <parent link="%s"/><child link="%s"/>' % (j["parent"], j["child"]))
-        xml.append('    ' + origin_xml(j["T"]))
-        if j["kind"] == "revolute":
-            xml.append('    <axis xyz="0 0 1"/>')
-            xml.append('    <limit lower="%s" upper="%s" velocity="%s" effort="%s"/>'
-                       % (fmt(j["lo"]), fmt(j["hi"]), fmt(VELOCITY_LIMIT), fmt(EFFORT_LIMIT)))
-        xml.append('  </joint>')
+        xml += joint_xml(j)
     xml.append('</robot>')
     with open(os.path.join(OUT_DIR, "icub_upper_body.urdf"), "w") as f:
         f.write("\n".join(xml) + "\n")
