@@ -18,10 +18,13 @@ add_executable(tools_cli_tests
   campaign_test.cpp report_test.cpp episode_table_test.cpp
   ${PROJECT_SOURCE_DIR}/tools/ppsbed/episode_table.cpp
   cli_model_test.cpp cli_human_test.cpp bench_perception_test.cpp bench_perception_badinput_test.cpp
-  cli_profile_badinput_test.cpp)
+  cli_profile_badinput_test.cpp git_revision_test.cpp)
 target_link_libraries(tools_cli_tests PRIVATE ppsbed_batch ppsbed::opencv ppsbed::eigen
   nlohmann_json::nlohmann_json ppsbed_test_main)
-target_compile_definitions(tools_cli_tests PRIVATE PPSBED_EXE="$<TARGET_FILE:ppsbed>")
+find_package(Git REQUIRED)  # git_revision_test.cpp: the build step's own tool
+target_compile_definitions(tools_cli_tests PRIVATE PPSBED_EXE="$<TARGET_FILE:ppsbed>"
+                                                   PPSBED_CMAKE="${CMAKE_COMMAND}"
+                                                   PPSBED_GIT="${GIT_EXECUTABLE}")
 add_dependencies(tools_cli_tests ppsbed)
 gtest_discover_tests(tools_cli_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
