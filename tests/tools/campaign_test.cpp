@@ -140,6 +140,40 @@ TEST(Campaign, KilledCampaignLosesNothingAndRedoesNothing) {
   }
 }
 
+// SIGINT (not a kill): the campaign stops its running run, puts it back in the queue, says
+// how to resume and fails; the same command then finishes the campaign.
+TEST(Campaign, InterruptedCampaignSaysHowToResumeAndQueuesItsRuns) {
+  const fs::path dir = freshDir("campaign_int");
+  const std::string file = writeCampaign(dir, 4, 3.0);
+  const fs::path out = dir / "out", db = out / "catalog.sqlite";
+  bt::ProcessSpec p{{PPSBED_EXE, "campaign", file, "--out", out.string(), "--jobs", "1", "--quiet"},
+                    (dir / "log1").string(),
+                    ""};
+  const pid_t pid = bt::spawnProcess(p);
+  bool one_done = false;
+  for (int i = 0; i < 600 && !one_done; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    one_done = fs::exists(db) && sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") ==
+                                     std::vector<std::string>{"1"};
+  }
+  ASSERT_TRUE(one_done) << bt::fileTail(p.log_path, 2000);
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  const std::string log = bt::fileTail(p.log_path, 2000);
+  ASSERT_TRUE(WIFEXITED(st)) << "expected an exit, got a signal; " << log;
+  EXPECT_NE(WEXITSTATUS(st), 0) << log;
+  EXPECT_TRUE(contains(log, "interrupted; run the same command to resume")) << log;
+  EXPECT_EQ(sqlRows(db, "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
+  EXPECT_EQ(sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status IN ('running', 'failed')"),
+            std::vector<std::string>{"0"})
+      << "expected the interrupted run queued again, not running or failed";
+  const auto r = runPpsbed({"campaign", file, "--out", out.string(), "--jobs", "1", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'"),
+            std::vector<std::string>{"4"});
+}
+
 TEST(CampaignBadInput, ExitTwoWithOneLine) {
   const fs::path dir = freshDir("campaign_bad");
   const fs::path f = dir / "bad.yaml";

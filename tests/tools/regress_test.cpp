@@ -2,14 +2,19 @@
 // coreutils' sha256sum), an unchanged build passes, a clearance drop beyond the tolerance,
 // more contacts, and outputs that differ from the baseline (--quick) fail with the table.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "tests/tools/cli_test_util.hpp"
 #include "tools/batch/baseline.hpp"
 #include "tools/batch/digest.hpp"
+#include "tools/batch/process.hpp"
 
 using namespace ppsbed::tools_test;
 namespace fs = std::filesystem;
@@ -140,4 +145,37 @@ TEST(Regress, TwoRunsThatDifferAreNotDeterministicButWallClockFieldsDoNotCount) 
   summary["events"] = summary["events"].get<int>() + 1;
   writeJson(dir / "b" / "summary.json", summary);
   EXPECT_EQ(failures(), 2);
+}
+
+// SIGINT while the runs go (the committed BlazePose baselines, one run at a time: each takes
+// seconds): regress stops the run it was making (SIGTERM, which the run answers with an
+// "interrupted" summary), says where the runs are kept, and exits with 128 + SIGINT.
+TEST(Regress, InterruptedRegressStopsItsRunAndExits130) {
+  const fs::path dir = freshDir("regress_int");
+  const fs::path keep = dir / "runs";
+  const fs::path first = keep / "00_circle_blazepose";
+  bt::ProcessSpec p{{PPSBED_EXE, "regress", "--baselines",
+                     std::string(PPSBED_SOURCE_DIR) + "/results/baselines/blazepose", "--keep",
+                     keep.string(), "-j", "1"},
+                    (dir / "log").string(),
+                    ""};
+  const pid_t pid = bt::spawnProcess(p);
+  bool running = false;  // the first run's log exists once its process has started
+  for (int i = 0; i < 600 && !running; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    running = fs::exists(first / "a.log");
+  }
+  ASSERT_TRUE(running) << bt::fileTail(p.log_path, 2000);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  const std::string log = bt::fileTail(p.log_path, 4000);
+  ASSERT_TRUE(WIFEXITED(st)) << "expected an exit, got a signal; " << log;
+  EXPECT_EQ(WEXITSTATUS(st), 128 + SIGINT) << log;
+  EXPECT_TRUE(contains(log, "regress: interrupted by SIGINT; runs kept in " + keep.string()))
+      << log;
+  const auto summary = readJson(first / "a" / "summary.json");
+  EXPECT_EQ(summary["status"], "interrupted") << summary.dump();
+  EXPECT_EQ(summary["signal"], "SIGTERM") << summary.dump();
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/input/input_error.hpp"
@@ -21,9 +22,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
-
 bool folderIsEmpty(const fs::path& p) {
   return fs::is_directory(p) && fs::directory_iterator(p) == fs::directory_iterator();
 }
@@ -188,13 +186,7 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
     else if (prog.finished_now != last)
       std::cerr << formatProgress(prog) << "\n", last = prog.finished_now;
   };
-  struct sigaction sa {
-  }, old_int{}, old_term{};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  g_stop = 0;
+  std::optional<SignalStop> stop(std::in_place);  // until the jobs have ended
   std::map<std::size_t, Clock::time_point> started;
   int interrupted_runs = 0;
   auto on_start = [&](std::size_t i) {
@@ -205,7 +197,8 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
   auto on_finish = [&](std::size_t i, ExitStatus st) {
     --prog.running;
     const double wall = std::chrono::duration<double>(Clock::now() - started[i]).count();
-    if (g_stop || st.signal == SIGINT || st.signal == SIGTERM || st.signal == SIGHUP) {
+    if (SignalStop::signal() || st.signal == SIGINT || st.signal == SIGTERM ||
+        st.signal == SIGHUP) {
       cat.markQueued(todo[i].id);  // interrupted, not failed: redone on resume
       ++interrupted_runs;
       return;
@@ -214,12 +207,11 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
     record(cat, todo[i].id, out, st, wall, quiet);
     ++(cat.status(todo[i].id) == RunStatus::kDone ? prog.done : prog.failed);
   };
-  const auto interrupted = runJobs(specs, jobs, on_start, on_finish, show, &g_stop);
+  const auto interrupted = runJobs(specs, jobs, on_start, on_finish, show, SignalStop::flag());
   for (std::size_t i : interrupted) cat.markQueued(todo[i].id);
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
+  stop.reset();
   if (tty && !quiet) std::cerr << "\n";
-  if (!interrupted.empty() || interrupted_runs > 0 || g_stop) {
+  if (!interrupted.empty() || interrupted_runs > 0 || SignalStop::signal()) {
     std::cerr << fmt::format("campaign {}: interrupted; run the same command to resume.\n",
                              p.campaign.name);
     throw std::runtime_error("campaign interrupted");

@@ -149,4 +149,26 @@ std::vector<std::size_t> runJobs(const std::vector<ProcessSpec>& jobs, int paral
   return {};
 }
 
+namespace {
+volatile std::sig_atomic_t g_stop_signal = 0;
+void storeSignal(int signal) { g_stop_signal = signal; }
+}  // namespace
+
+SignalStop::SignalStop() {
+  struct sigaction sa {};
+  sa.sa_handler = storeSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int_);
+  sigaction(SIGTERM, &sa, &old_term_);
+  g_stop_signal = 0;
+}
+
+SignalStop::~SignalStop() {
+  sigaction(SIGINT, &old_int_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+const volatile std::sig_atomic_t* SignalStop::flag() { return &g_stop_signal; }
+int SignalStop::signal() { return g_stop_signal; }
+
 }  // namespace ppsbed::tools::batch

@@ -52,4 +52,22 @@ std::vector<std::size_t> runJobs(const std::vector<ProcessSpec>& jobs, int paral
                                  const std::function<void()>& on_tick,
                                  const volatile std::sig_atomic_t* stop, double tick_s = 1.0);
 
+// SIGINT and SIGTERM store their number in flag() while a SignalStop lives, for runJobs'
+// `stop`; the previous handlers come back after, however the scope ends. One at a time.
+class SignalStop {
+ public:
+  SignalStop();  // installs the handlers and clears the flag
+  ~SignalStop();
+  SignalStop(const SignalStop&) = delete;
+  SignalStop& operator=(const SignalStop&) = delete;
+
+  static const volatile std::sig_atomic_t* flag();
+  // The signal that came (SIGINT or SIGTERM), or 0; kept after the SignalStop is gone.
+  static int signal();
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
 }  // namespace ppsbed::tools::batch

@@ -28,9 +28,6 @@ namespace fs = std::filesystem;
 namespace bt = ppsbed::tools::batch;
 using Clock = std::chrono::steady_clock;
 
-volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
-
 struct BatchArgs {
   std::string sweep, out;
   int jobs = 1;
@@ -126,24 +123,6 @@ Queue queuedRuns(bt::Catalog& catalog, const bt::Sweep& sweep,
   return q;
 }
 
-// SIGINT and SIGTERM set g_stop while this lives.
-struct StopFlag {
-  struct sigaction old_int {
-  }, old_term{};
-  StopFlag() {
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    g_stop = 0;
-  }
-  ~StopFlag() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-  }
-};
-
 // The queued runs' progress: the catalogue updated as each starts and ends, the progress
 // line on stderr (rewritten in place on a terminal).
 class BatchRun {
@@ -186,7 +165,7 @@ class BatchRun {
     const bool child_interrupted = st.signal == SIGINT || st.signal == SIGTERM ||
                                    st.signal == SIGHUP || st.code == 128 + SIGINT ||
                                    st.code == 128 + SIGTERM;
-    if (g_stop || child_interrupted) {
+    if (bt::SignalStop::signal() || child_interrupted) {
       catalog_.markQueued(id);  // interrupted, not failed: redone on resume
       ++interrupted_runs_;
       return;
@@ -216,16 +195,16 @@ class BatchRun {
   std::optional<std::size_t> runAll() {
     std::vector<std::size_t> interrupted;
     {
-      StopFlag stop;
+      bt::SignalStop stop;
       show(true);
       interrupted = bt::runJobs(
           q_.specs, a_.jobs, [&](std::size_t i) { onStart(i); },
           [&](std::size_t i, bt::ExitStatus st) { onFinish(i, st); }, [&] { show(false); },
-          &g_stop);
+          bt::SignalStop::flag());
       for (std::size_t i : interrupted) catalog_.markQueued(q_.todo[i]->id);
     }
     if (tty_ && !a_.quiet) std::cerr << "\n";
-    if (!interrupted.empty() || interrupted_runs_ > 0 || g_stop)
+    if (!interrupted.empty() || interrupted_runs_ > 0 || bt::SignalStop::signal())
       return interrupted.size() + interrupted_runs_;
     return std::nullopt;
   }

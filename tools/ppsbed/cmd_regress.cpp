@@ -40,9 +40,6 @@ struct RegressArgs {
   long seed = -1;
 };
 
-volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int signal) { g_stop = signal; }
-
 // The runs' temporary folder, removed however regress ends (a failure, an exception, a
 // signal: SIGINT and SIGTERM stop the runs and come back here).
 struct TempFolder {
@@ -50,24 +47,6 @@ struct TempFolder {
   ~TempFolder() {
     std::error_code ec;
     if (!path.empty()) fs::remove_all(path, ec);
-  }
-};
-
-// SIGINT and SIGTERM set g_stop while this lives.
-struct StopFlag {
-  struct sigaction old_int {
-  }, old_term{};
-  StopFlag() {
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    g_stop = 0;
-  }
-  ~StopFlag() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
   }
 };
 
@@ -162,15 +141,15 @@ std::vector<bt::ExitStatus> runPlan(const std::vector<Planned>& plan, int jobs,
   std::vector<bt::ProcessSpec> specs;
   for (const auto& p : plan) specs.push_back(p.spec);
   std::vector<bt::ExitStatus> status(plan.size());
-  StopFlag stop;
+  bt::SignalStop stop;
   bt::runJobs(
       specs, jobs, nullptr, [&](std::size_t i, bt::ExitStatus st) { status[i] = st; }, nullptr,
-      &g_stop);
-  if (g_stop) {
+      bt::SignalStop::flag());
+  if (const int signal = bt::SignalStop::signal()) {
     std::cerr << fmt::format(
-        "regress: interrupted by {}; {}\n", g_stop == SIGINT ? "SIGINT" : "SIGTERM",
+        "regress: interrupted by {}; {}\n", signal == SIGINT ? "SIGINT" : "SIGTERM",
         temp.path.empty() ? "runs kept in " + work : "its temporary folder is removed");
-    throw ppsbed::cli::Exit{128 + g_stop};
+    throw ppsbed::cli::Exit{128 + signal};
   }
   return status;
 }
