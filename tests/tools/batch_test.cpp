@@ -34,27 +34,6 @@ std::string writeSweep(const fs::path& dir, double duration_s, const std::string
   return p.string();
 }
 
-// Rows of a query, each row's columns joined by '|'.
-std::vector<std::string> rows(const fs::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
-  sqlite3_stmt* s = nullptr;
-  std::vector<std::string> out;
-  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr) == SQLITE_OK)
-    while (sqlite3_step(s) == SQLITE_ROW) {
-      std::string r;
-      for (int i = 0; i < sqlite3_column_count(s); ++i) {
-        const auto* t = sqlite3_column_text(s, i);
-        if (i) r.push_back('|');
-        r.append(t ? reinterpret_cast<const char*>(t) : "NULL");
-      }
-      out.push_back(r);
-    }
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return out;
-}
-
 void exec(const fs::path& db, const std::string& sql) {
   sqlite3* h = nullptr;
   sqlite3_open(db.c_str(), &h);
@@ -62,29 +41,10 @@ void exec(const fs::path& db, const std::string& sql) {
   sqlite3_close(h);
 }
 
-// The minimum over every d_* column of a timeseries.csv: the reference for the catalogue.
-double minClearanceOfTimeseries(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<bool> is_d;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');)
-    is_d.push_back(c.rfind("d_", 0) == 0 && c.find("__") != std::string::npos);
-  double m = std::numeric_limits<double>::infinity();
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ','); ++i)
-      if (i < is_d.size() && is_d[i] && !c.empty()) m = std::min(m, std::stod(c));
-  }
-  return m;
-}
-
 // Waits until the catalogue shows a running run (or the process ended / 60 s passed).
 bool waitForRunning(const fs::path& db, pid_t pid) {
   for (int i = 0; i < 600; ++i) {
-    if (fs::exists(db) && !rows(db, "SELECT id FROM runs WHERE status='running'").empty())
+    if (fs::exists(db) && !sqlRows(db, "SELECT id FROM runs WHERE status='running'").empty())
       return true;
     int st = 0;
     if (waitpid(pid, &st, WNOHANG) == pid) return false;
@@ -103,11 +63,11 @@ TEST(Batch, EveryCombinationRunsIntoItsFolderAndTheCatalogue) {
   EXPECT_TRUE(contains(r.output, "4/4")) << r.output;  // the progress line
   EXPECT_TRUE(contains(r.output, "ETA")) << r.output;
   const fs::path db = out / "catalog.sqlite";
-  const auto all =
-      rows(db,
-           "SELECT id, status, seed, json_extract(parameters, '$.\"perception.valence.head\"'), "
-           "min_clearance_m, min_clearance_pairs, contacts, ee_error_median_m, real_time_factor, "
-           "started, finished FROM runs ORDER BY idx");
+  const auto all = sqlRows(
+      db,
+      "SELECT id, status, seed, json_extract(parameters, '$.\"perception.valence.head\"'), "
+      "min_clearance_m, min_clearance_pairs, contacts, ee_error_median_m, real_time_factor, "
+      "started, finished FROM runs ORDER BY idx");
   ASSERT_EQ(all.size(), 4u);
   const auto runs = bt::expandSweep(bt::loadSweep(sweep));
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -126,8 +86,7 @@ TEST(Batch, EveryCombinationRunsIntoItsFolderAndTheCatalogue) {
     EXPECT_EQ(cfg["seed"].as<long>(), runs[i].seed);
     EXPECT_DOUBLE_EQ(cfg["duration_s"].as<double>(), 0.6);
     // The catalogue's minimum clearance is the minimum over the run's timeseries.
-    EXPECT_NEAR(std::stod(c[4]), minClearanceOfTimeseries(run_dir / "timeseries.csv"), 1e-6)
-        << runs[i].id;
+    EXPECT_NEAR(std::stod(c[4]), minOfTimeseries(run_dir / "timeseries.csv"), 1e-6) << runs[i].id;
     EXPECT_GT(nlohmann::json::parse(c[5]).size(), 10u);
     EXPECT_NE(c[6], "NULL");
     EXPECT_NE(c[7], "NULL");
@@ -149,7 +108,7 @@ TEST(Batch, EveryCombinationRunsIntoItsFolderAndTheCatalogue) {
   EXPECT_TRUE(contains(again.output, "1 interrupted redone")) << again.output;
   EXPECT_EQ(fs::last_write_time(out / "runs" / runs[0].id / "summary.json"), kept_time);
   EXPECT_GT(fs::last_write_time(out / "runs" / runs[1].id / "summary.json"), before);
-  EXPECT_EQ(rows(db, "SELECT COUNT(*) FROM runs WHERE status='done'"),
+  EXPECT_EQ(sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status='done'"),
             std::vector<std::string>{"4"});
   const auto third = runPpsbed({"batch", sweep, "--out", out.string()});
   EXPECT_EQ(third.code, 0) << third.output;
@@ -178,8 +137,8 @@ TEST(Batch, KilledBatchResumesAndRedoesOnlyTheInterruptedRun) {
   int st = 0;
   waitpid(pid, &st, 0);
   ASSERT_TRUE(WIFSIGNALED(st));
-  EXPECT_EQ(rows(db, "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
-  const auto running = rows(db, "SELECT id FROM runs WHERE status='running'");
+  EXPECT_EQ(sqlRows(db, "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
+  const auto running = sqlRows(db, "SELECT id FROM runs WHERE status='running'");
   ASSERT_EQ(running.size(), 1u);
   // The child died with the batch: no orphan finishes the interrupted run later (a 16 s
   // oracle run takes about a second).
@@ -192,7 +151,7 @@ TEST(Batch, KilledBatchResumesAndRedoesOnlyTheInterruptedRun) {
   const auto r = runPpsbed({"batch", sweep, "--jobs", "1", "--out", out.string()});
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "1 interrupted redone")) << r.output;
-  EXPECT_EQ(rows(db, "SELECT COUNT(*) FROM runs WHERE status='done'"),
+  EXPECT_EQ(sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status='done'"),
             std::vector<std::string>{"2"});
   EXPECT_TRUE(fs::exists(out / "runs" / running[0] / "summary.json"));
 }
@@ -213,6 +172,6 @@ TEST(Batch, InterruptedBatchPutsItsRunsBackInTheQueue) {
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 130) << bt::fileTail(p.log_path, 2000);
   EXPECT_TRUE(contains(bt::fileTail(p.log_path, 2000), "resume"));
-  EXPECT_TRUE(rows(db, "SELECT id FROM runs WHERE status IN ('running', 'failed')").empty());
-  EXPECT_EQ(rows(db, "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
+  EXPECT_TRUE(sqlRows(db, "SELECT id FROM runs WHERE status IN ('running', 'failed')").empty());
+  EXPECT_EQ(sqlRows(db, "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
 }

@@ -35,22 +35,22 @@ std::string writeCampaign(const fs::path& dir, int n, double duration_s) {
   return p.string();
 }
 
-double minOfTimeseries(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<bool> is_d;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');)
-    is_d.push_back(c.rfind("d_", 0) == 0 && c.find("__") != std::string::npos);
-  double m = std::numeric_limits<double>::infinity();
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ','); ++i)
-      if (i < is_d.size() && is_d[i] && !c.empty()) m = std::min(m, std::stod(c));
+// `ppsbed campaign FILE --out OUT --jobs 1 --quiet`, its output into `log`.
+bt::ProcessSpec campaignProcess(const std::string& file, const fs::path& out, const fs::path& log) {
+  return {{PPSBED_EXE, "campaign", file, "--out", out.string(), "--jobs", "1", "--quiet"},
+          log.string(),
+          ""};
+}
+
+// Waits (30 s at most) until the catalogue counts `n` runs done.
+bool waitForDone(const fs::path& db, int n) {
+  for (int i = 0; i < 600; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fs::exists(db) && sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") ==
+                              std::vector<std::string>{std::to_string(n)})
+      return true;
   }
-  return m;
+  return false;
 }
 
 long long mtimeNs(const fs::path& p) {
@@ -104,17 +104,9 @@ TEST(Campaign, KilledCampaignLosesNothingAndRedoesNothing) {
   const fs::path dir = freshDir("campaign_kill");
   const std::string file = writeCampaign(dir, 5, 3.0);
   const fs::path out = dir / "out", db = out / "catalog.sqlite";
-  bt::ProcessSpec p{{PPSBED_EXE, "campaign", file, "--out", out.string(), "--jobs", "1", "--quiet"},
-                    (dir / "log1").string(),
-                    ""};
+  const bt::ProcessSpec p = campaignProcess(file, out, dir / "log1");
   const pid_t pid = bt::spawnProcess(p);
-  bool two_done = false;
-  for (int i = 0; i < 600 && !two_done; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    two_done = fs::exists(db) && sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") ==
-                                     std::vector<std::string>{"2"};
-  }
-  ASSERT_TRUE(two_done) << bt::fileTail(p.log_path, 2000);
+  ASSERT_TRUE(waitForDone(db, 2)) << bt::fileTail(p.log_path, 2000);
   kill(pid, SIGKILL);
   int st = 0;
   waitpid(pid, &st, 0);
@@ -146,17 +138,9 @@ TEST(Campaign, InterruptedCampaignSaysHowToResumeAndQueuesItsRuns) {
   const fs::path dir = freshDir("campaign_int");
   const std::string file = writeCampaign(dir, 4, 3.0);
   const fs::path out = dir / "out", db = out / "catalog.sqlite";
-  bt::ProcessSpec p{{PPSBED_EXE, "campaign", file, "--out", out.string(), "--jobs", "1", "--quiet"},
-                    (dir / "log1").string(),
-                    ""};
+  const bt::ProcessSpec p = campaignProcess(file, out, dir / "log1");
   const pid_t pid = bt::spawnProcess(p);
-  bool one_done = false;
-  for (int i = 0; i < 600 && !one_done; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    one_done = fs::exists(db) && sqlRows(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") ==
-                                     std::vector<std::string>{"1"};
-  }
-  ASSERT_TRUE(one_done) << bt::fileTail(p.log_path, 2000);
+  ASSERT_TRUE(waitForDone(db, 1)) << bt::fileTail(p.log_path, 2000);
   kill(pid, SIGINT);
   int st = 0;
   waitpid(pid, &st, 0);

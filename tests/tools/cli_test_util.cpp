@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "tools/batch/process.hpp"
@@ -84,6 +86,24 @@ std::vector<std::string> sqlRows(const std::filesystem::path& db, const std::str
   sqlite3_finalize(s);
   sqlite3_close(h);
   return out;
+}
+
+double minOfTimeseries(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<bool> is_d;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');)
+    is_d.push_back(c.rfind("d_", 0) == 0 && c.find("__") != std::string::npos);
+  double m = std::numeric_limits<double>::infinity();
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::size_t i = 0;
+    for (std::string c; std::getline(ls, c, ','); ++i)
+      if (i < is_d.size() && is_d[i] && !c.empty()) m = std::min(m, std::stod(c));
+  }
+  return m;
 }
 
 }  // namespace ppsbed::tools_test

@@ -33,5 +33,8 @@ std::string writeIcubModelsPackage(const std::filesystem::path& dir);
 // Rows of an SQLite query, each row's columns joined by '|' (NULL as "NULL").
 std::vector<std::string> sqlRows(const std::filesystem::path& db, const std::string& sql);
 bool contains(const std::string& s, const std::string& part);
+// The minimum over every d_* column (`d_<robot part>__<human part>`) of a timeseries.csv:
+// the reference the catalogues' figures are checked against.
+double minOfTimeseries(const std::filesystem::path& csv);
 
 }  // namespace ppsbed::tools_test

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/input/input_error.hpp"
+#include "scenarios/stop_request.hpp"
 #include "tools/batch/process.hpp"
 #include "tools/batch/progress.hpp"
 
@@ -186,7 +187,8 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
     else if (prog.finished_now != last)
       std::cerr << formatProgress(prog) << "\n", last = prog.finished_now;
   };
-  std::optional<SignalStop> stop(std::in_place);  // until the jobs have ended
+  scenarios::clearStopRequest();
+  std::optional<scenarios::StopOnSignals> stop(std::in_place);  // until the jobs have ended
   std::map<std::size_t, Clock::time_point> started;
   int interrupted_runs = 0;
   auto on_start = [&](std::size_t i) {
@@ -197,7 +199,7 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
   auto on_finish = [&](std::size_t i, ExitStatus st) {
     --prog.running;
     const double wall = std::chrono::duration<double>(Clock::now() - started[i]).count();
-    if (SignalStop::signal() || st.signal == SIGINT || st.signal == SIGTERM ||
+    if (scenarios::stopRequested() || st.signal == SIGINT || st.signal == SIGTERM ||
         st.signal == SIGHUP) {
       cat.markQueued(todo[i].id);  // interrupted, not failed: redone on resume
       ++interrupted_runs;
@@ -207,11 +209,12 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
     record(cat, todo[i].id, out, st, wall, quiet);
     ++(cat.status(todo[i].id) == RunStatus::kDone ? prog.done : prog.failed);
   };
-  const auto interrupted = runJobs(specs, jobs, on_start, on_finish, show, SignalStop::flag());
+  const auto interrupted = runJobs(specs, jobs, on_start, on_finish, show,
+                                   [] { return scenarios::stopRequested() != 0; });
   for (std::size_t i : interrupted) cat.markQueued(todo[i].id);
   stop.reset();
   if (tty && !quiet) std::cerr << "\n";
-  if (!interrupted.empty() || interrupted_runs > 0 || SignalStop::signal()) {
+  if (!interrupted.empty() || interrupted_runs > 0 || scenarios::stopRequested()) {
     std::cerr << fmt::format("campaign {}: interrupted; run the same command to resume.\n",
                              p.campaign.name);
     throw std::runtime_error("campaign interrupted");

@@ -99,13 +99,13 @@ std::vector<std::size_t> runJobs(const std::vector<ProcessSpec>& jobs, int paral
                                  const std::function<void(std::size_t)>& on_start,
                                  const std::function<void(std::size_t, ExitStatus)>& on_finish,
                                  const std::function<void()>& on_tick,
-                                 const volatile std::sig_atomic_t* stop, double tick_s) {
+                                 const std::function<bool()>& stop_requested, double tick_s) {
   using Clock = std::chrono::steady_clock;
   if (parallel < 1) parallel = 1;
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   auto last_tick = Clock::now();
-  auto stopped = [&] { return stop && *stop != 0; };
+  auto stopped = [&] { return stop_requested && stop_requested(); };
   while ((next < jobs.size() && !stopped()) || !running.empty()) {
     bool changed = false;
     while (!stopped() && next < jobs.size() && static_cast<int>(running.size()) < parallel) {
@@ -148,27 +148,5 @@ std::vector<std::size_t> runJobs(const std::vector<ProcessSpec>& jobs, int paral
   if (on_tick) on_tick();
   return {};
 }
-
-namespace {
-volatile std::sig_atomic_t g_stop_signal = 0;
-void storeSignal(int signal) { g_stop_signal = signal; }
-}  // namespace
-
-SignalStop::SignalStop() {
-  struct sigaction sa {};
-  sa.sa_handler = storeSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old_int_);
-  sigaction(SIGTERM, &sa, &old_term_);
-  g_stop_signal = 0;
-}
-
-SignalStop::~SignalStop() {
-  sigaction(SIGINT, &old_int_, nullptr);
-  sigaction(SIGTERM, &old_term_, nullptr);
-}
-
-const volatile std::sig_atomic_t* SignalStop::flag() { return &g_stop_signal; }
-int SignalStop::signal() { return g_stop_signal; }
 
 }  // namespace ppsbed::tools::batch

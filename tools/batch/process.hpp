@@ -7,7 +7,6 @@
 #include <sys/types.h>
 
 #include <atomic>
-#include <csignal>
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,31 +42,14 @@ std::string fileTail(const std::string& path, std::size_t max_chars);
 
 // Runs `jobs` with at most `parallel` at a time, in order. on_start(i) is called just
 // before job i starts, on_finish(i, status) when it has ended. Every `tick_s` (and after
-// each start/finish) on_tick() is called (progress display). When *stop becomes nonzero
-// (a signal handler sets it) no new job starts, the running ones get SIGTERM, and their
+// each start/finish) on_tick() is called (progress display). When stop_requested() turns
+// true (the commands pass scenarios::stopRequested(), which SIGINT and SIGTERM set while a
+// scenarios::StopOnSignals lives) no new job starts, the running ones get SIGTERM, and their
 // on_finish is not called: runJobs returns the indices that were interrupted.
 std::vector<std::size_t> runJobs(const std::vector<ProcessSpec>& jobs, int parallel,
                                  const std::function<void(std::size_t)>& on_start,
                                  const std::function<void(std::size_t, ExitStatus)>& on_finish,
                                  const std::function<void()>& on_tick,
-                                 const volatile std::sig_atomic_t* stop, double tick_s = 1.0);
-
-// SIGINT and SIGTERM store their number in flag() while a SignalStop lives, for runJobs'
-// `stop`; the previous handlers come back after, however the scope ends. One at a time.
-class SignalStop {
- public:
-  SignalStop();  // installs the handlers and clears the flag
-  ~SignalStop();
-  SignalStop(const SignalStop&) = delete;
-  SignalStop& operator=(const SignalStop&) = delete;
-
-  static const volatile std::sig_atomic_t* flag();
-  // The signal that came (SIGINT or SIGTERM), or 0; kept after the SignalStop is gone.
-  static int signal();
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
+                                 const std::function<bool()>& stop_requested, double tick_s = 1.0);
 
 }  // namespace ppsbed::tools::batch

@@ -17,6 +17,7 @@
 
 #include "core/input/files.hpp"
 #include "core/input/text.hpp"
+#include "scenarios/stop_request.hpp"
 #include "tools/batch/catalog.hpp"
 #include "tools/batch/process.hpp"
 #include "tools/batch/progress.hpp"
@@ -165,7 +166,7 @@ class BatchRun {
     const bool child_interrupted = st.signal == SIGINT || st.signal == SIGTERM ||
                                    st.signal == SIGHUP || st.code == 128 + SIGINT ||
                                    st.code == 128 + SIGTERM;
-    if (bt::SignalStop::signal() || child_interrupted) {
+    if (ppsbed::scenarios::stopRequested() || child_interrupted) {
       catalog_.markQueued(id);  // interrupted, not failed: redone on resume
       ++interrupted_runs_;
       return;
@@ -195,16 +196,17 @@ class BatchRun {
   std::optional<std::size_t> runAll() {
     std::vector<std::size_t> interrupted;
     {
-      bt::SignalStop stop;
+      ppsbed::scenarios::clearStopRequest();
+      const ppsbed::scenarios::StopOnSignals stop;
       show(true);
       interrupted = bt::runJobs(
           q_.specs, a_.jobs, [&](std::size_t i) { onStart(i); },
           [&](std::size_t i, bt::ExitStatus st) { onFinish(i, st); }, [&] { show(false); },
-          bt::SignalStop::flag());
+          [] { return ppsbed::scenarios::stopRequested() != 0; });
       for (std::size_t i : interrupted) catalog_.markQueued(q_.todo[i]->id);
     }
     if (tty_ && !a_.quiet) std::cerr << "\n";
-    if (!interrupted.empty() || interrupted_runs_ > 0 || bt::SignalStop::signal())
+    if (!interrupted.empty() || interrupted_runs_ > 0 || ppsbed::scenarios::stopRequested())
       return interrupted.size() + interrupted_runs_;
     return std::nullopt;
   }

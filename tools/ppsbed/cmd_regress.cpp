@@ -20,6 +20,7 @@
 #include "core/input/files.hpp"
 #include "scenarios/atomic_file.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/stop_request.hpp"
 #include "tools/batch/baseline.hpp"
 #include "tools/batch/digest.hpp"
 #include "tools/batch/process.hpp"
@@ -141,11 +142,12 @@ std::vector<bt::ExitStatus> runPlan(const std::vector<Planned>& plan, int jobs,
   std::vector<bt::ProcessSpec> specs;
   for (const auto& p : plan) specs.push_back(p.spec);
   std::vector<bt::ExitStatus> status(plan.size());
-  bt::SignalStop stop;
+  ppsbed::scenarios::clearStopRequest();
+  const ppsbed::scenarios::StopOnSignals stop;
   bt::runJobs(
       specs, jobs, nullptr, [&](std::size_t i, bt::ExitStatus st) { status[i] = st; }, nullptr,
-      bt::SignalStop::flag());
-  if (const int signal = bt::SignalStop::signal()) {
+      [] { return ppsbed::scenarios::stopRequested() != 0; });
+  if (const int signal = ppsbed::scenarios::stopRequested()) {
     std::cerr << fmt::format(
         "regress: interrupted by {}; {}\n", signal == SIGINT ? "SIGINT" : "SIGTERM",
         temp.path.empty() ? "runs kept in " + work : "its temporary folder is removed");

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 
 #include "tools/batch/process.hpp"
@@ -60,56 +59,18 @@ TEST(Process, RunJobsKeepsTheParallelLimitAndReportsEveryJob) {
 TEST(Process, StopFlagEndsRunningJobsAndStartsNoMore) {
   std::vector<bt::ProcessSpec> jobs;
   for (int i = 0; i < 4; ++i) jobs.push_back(sh("sleep 5"));
-  volatile std::sig_atomic_t stop = 0;
+  bool stop = false;
   int started = 0, finished = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const auto interrupted = bt::runJobs(
       jobs, 2, [&](std::size_t) { ++started; }, [&](std::size_t, bt::ExitStatus) { ++finished; },
       [&] {
-        if (started == 2) stop = 1;
+        if (started == 2) stop = true;
       },
-      &stop, 0.05);
+      [&] { return stop; }, 0.05);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(started, 2);
   EXPECT_EQ(finished, 0);
   EXPECT_EQ(interrupted, (std::vector<std::size_t>{0, 1}));
   EXPECT_LT(wall, 3.0);
-}
-
-// The flag the batch, regress and campaign commands give runJobs: SIGINT and SIGTERM store
-// their number while a SignalStop lives (the process goes on), and the handlers that were
-// there before come back after it.
-namespace {
-volatile std::sig_atomic_t g_previous = 0;
-void previousHandler(int signal) { g_previous = signal; }
-}  // namespace
-
-TEST(Process, SignalStopStoresTheSignalAndRestoresThePreviousHandlers) {
-  struct sigaction mine {
-  }, old_int{}, old_term{};
-  mine.sa_handler = previousHandler;
-  sigemptyset(&mine.sa_mask);
-  ASSERT_EQ(sigaction(SIGINT, &mine, &old_int), 0);
-  ASSERT_EQ(sigaction(SIGTERM, &mine, &old_term), 0);
-  {
-    bt::SignalStop stop;
-    EXPECT_EQ(bt::SignalStop::signal(), 0) << "expected the flag cleared at the start";
-    std::raise(SIGTERM);
-    EXPECT_EQ(bt::SignalStop::signal(), SIGTERM);
-    EXPECT_EQ(*bt::SignalStop::flag(), SIGTERM);
-    std::raise(SIGINT);
-    EXPECT_EQ(bt::SignalStop::signal(), SIGINT);
-    EXPECT_EQ(g_previous, 0) << "expected the previous handler not called while it lives";
-  }
-  EXPECT_EQ(bt::SignalStop::signal(), SIGINT) << "expected the signal kept after the scope";
-  std::raise(SIGTERM);
-  EXPECT_EQ(g_previous, SIGTERM) << "expected the previous SIGTERM handler back";
-  std::raise(SIGINT);
-  EXPECT_EQ(g_previous, SIGINT) << "expected the previous SIGINT handler back";
-  {
-    bt::SignalStop again;
-    EXPECT_EQ(bt::SignalStop::signal(), 0);
-  }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
 }
