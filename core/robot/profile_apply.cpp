@@ -98,12 +98,7 @@ void applyProfile(kin::RobotModel& model, const RobotProfile& p, const Eigen::Is
 control::ArmSpec roleArmSpec(const RobotProfile& p, control::Arm arm) {
   // The chain is cut from the root; the profile's base hangs on it by fixed joints (checked).
   control::ArmSpec s = control::ArmSpec::icub(arm);
-  for (int k = 0; k < kArmJoints; ++k) {
-    s.limits[k] = {std::nan(""), std::nan("")};
-    for (const auto& [role, lim] : p.limits)
-      if (role == kArmRoles[k]) s.limits[k] = lim;
-  }
-  s.shoulder_cables = p.shoulder_cables;
+  setRoleLimits(p, s);
   return s;
 }
 

@@ -52,13 +52,17 @@ control::ArmSpec armSpec(const RobotProfile& p, control::Arm arm, const kin::Rob
   s.tip = model.links[frames.end_effector[a]].name;
   s.joints = p.arms[a].joints;
   s.forearm_frame = model.links[frames.skin[a == 0 ? 0 : 2]].name;
+  setRoleLimits(p, s);
+  return s;
+}
+
+void setRoleLimits(const RobotProfile& p, control::ArmSpec& s) {
   for (int k = 0; k < kArmJoints; ++k) {
     s.limits[k] = {std::nan(""), std::nan("")};
     for (const auto& [role, lim] : p.limits)
       if (role == kArmRoles[k]) s.limits[k] = lim;
   }
   s.shoulder_cables = p.shoulder_cables;
-  return s;
 }
 
 std::string jointOfRole(const RobotProfile& p, const std::string& role) {

@@ -39,6 +39,10 @@ ProfileFrames addProfileFrames(kinematics::RobotModel& model, const RobotProfile
 control::ArmSpec armSpec(const RobotProfile& profile, control::Arm arm,
                          const kinematics::RobotModel& model, const ProfileFrames& frames);
 
+// Sets the spec's joint limits from the profile's `limits` by role (NaN where it gives none)
+// and its shoulder cables: what both arm specs take from the profile.
+void setRoleLimits(const RobotProfile& profile, control::ArmSpec& spec);
+
 // The URDF joint a role plays (arm roles as "l_shoulder_pitch", "torso_yaw"; head roles as
 // in kHeadRoles), or "" when the profile names no joint for it.
 std::string jointOfRole(const RobotProfile& profile, const std::string& role);
