@@ -27,6 +27,7 @@ int stopRequested() { return g_stop.load(std::memory_order_relaxed); }
 void clearStopRequest() { g_stop.store(0); }
 
 StopOnSignals::StopOnSignals() {
+  clearStopRequest();
   struct sigaction sa {};
   sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);

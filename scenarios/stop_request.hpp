@@ -30,6 +30,7 @@ inline void throwIfStopRequested(double t) {
 }
 
 // SIGINT and SIGTERM request a stop while this lives; the previous handlers come back after.
+// It starts with no request (an earlier one, of a finished command, is cleared).
 class StopOnSignals {
  public:
   StopOnSignals();

@@ -1,10 +1,6 @@
 #include "sim/clearance/clearance.hpp"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <btBulletCollisionCommon.h>
-
-#include <assimp/Importer.hpp>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -14,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/import/checked_import.hpp"
+#include "sim/world/mesh_loader.hpp"
 
 namespace ppsbed::sim::clearance {
 namespace {
@@ -124,22 +120,6 @@ std::optional<RobotPart> robotPartOfLink(const std::string& n) {
   return std::nullopt;
 }
 
-// The vertices of a mesh file, scaled. Read within sim/import's limits, as the world and the
-// renderer read the same file; throws core::InputError naming it.
-std::vector<Eigen::Vector3d> meshVertices(const std::string& path, const Eigen::Vector3d& scale) {
-  Assimp::Importer imp;
-  const aiScene* scene = import::importChecked(
-      imp, path, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices,
-      import::robotMeshRules());
-  std::vector<Eigen::Vector3d> out;
-  for (unsigned i = 0; i < scene->mNumMeshes; ++i)
-    for (unsigned v = 0; v < scene->mMeshes[i]->mNumVertices; ++v) {
-      const aiVector3D& p = scene->mMeshes[i]->mVertices[v];
-      out.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
-    }
-  return out;
-}
-
 std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot,
                                     const LinkParts& parts) {
   std::vector<RobotShape> shapes;
@@ -149,7 +129,10 @@ std::vector<RobotShape> robotShapes(const core::kinematics::RobotModel& robot,
     if (!part) continue;
     for (const auto& g : robot.links[l].collisions) {
       RobotShape s{*part, l, g.type, g.size, g.X_LG, {}};
-      if (g.type == GeometryType::kMesh) s.hull = meshVertices(g.mesh_path, g.mesh_scale);
+      // The mesh as the world reads it for its collisions (sim/import's checks; throws
+      // core::InputError naming an unreadable file): its vertices bound the convex hull.
+      if (g.type == GeometryType::kMesh)
+        s.hull = world::loadTriangleMesh(g.mesh_path, g.mesh_scale).vertices;
       shapes.push_back(std::move(s));
     }
   }

@@ -4,10 +4,10 @@
 // penetration; double-precision Bullet). Frame W, metres; negative distance = penetration.
 //
 // Robot geometry: the URDF <collision> boxes, cylinders and spheres of each link, and
-// meshes as the convex hull of their vertices (read by assimp through sim/import's checks; a
-// conservative stand-in for a non-convex mesh; a mesh that cannot be read is a
-// core::InputError naming it: a clearance without it would be too large). Links are grouped
-// into RobotParts by name:
+// meshes as the convex hull of their vertices (a conservative stand-in for a non-convex
+// mesh), read by sim/world's loadTriangleMesh within sim/import's checks. A mesh that cannot
+// be read is a core::InputError naming it: a clearance without it would be too large.
+// Links are grouped into RobotParts by name:
 //   l_hand      : l_hand, l_wrist_*, l_palm, l_hand_*       (and r_ likewise)
 //   l_forearm   : l_forearm*, l_elbow_*
 //   l_upper_arm : l_upper_arm, l_shoulder_*

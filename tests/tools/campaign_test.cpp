@@ -53,6 +53,14 @@ bool waitForDone(const fs::path& db, int n) {
   return false;
 }
 
+// Sends `signal` to the process and waits for it to end; its wait status.
+int signalAndWait(pid_t pid, int signal) {
+  kill(pid, signal);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return st;
+}
+
 long long mtimeNs(const fs::path& p) {
   struct stat st {};
   stat(p.c_str(), &st);
@@ -107,9 +115,7 @@ TEST(Campaign, KilledCampaignLosesNothingAndRedoesNothing) {
   const bt::ProcessSpec p = campaignProcess(file, out, dir / "log1");
   const pid_t pid = bt::spawnProcess(p);
   ASSERT_TRUE(waitForDone(db, 2)) << bt::fileTail(p.log_path, 2000);
-  kill(pid, SIGKILL);
-  int st = 0;
-  waitpid(pid, &st, 0);
+  const int st = signalAndWait(pid, SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(st));
   EXPECT_EQ(sqlRows(db, "PRAGMA integrity_check"), std::vector<std::string>{"ok"});
   const auto done =
@@ -141,9 +147,7 @@ TEST(Campaign, InterruptedCampaignSaysHowToResumeAndQueuesItsRuns) {
   const bt::ProcessSpec p = campaignProcess(file, out, dir / "log1");
   const pid_t pid = bt::spawnProcess(p);
   ASSERT_TRUE(waitForDone(db, 1)) << bt::fileTail(p.log_path, 2000);
-  kill(pid, SIGINT);
-  int st = 0;
-  waitpid(pid, &st, 0);
+  const int st = signalAndWait(pid, SIGINT);
   const std::string log = bt::fileTail(p.log_path, 2000);
   ASSERT_TRUE(WIFEXITED(st)) << "expected an exit, got a signal; " << log;
   EXPECT_NE(WEXITSTATUS(st), 0) << log;

@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <sstream>
 
 #include "core/input/input_error.hpp"
@@ -187,8 +186,6 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
     else if (prog.finished_now != last)
       std::cerr << formatProgress(prog) << "\n", last = prog.finished_now;
   };
-  scenarios::clearStopRequest();
-  std::optional<scenarios::StopOnSignals> stop(std::in_place);  // until the jobs have ended
   std::map<std::size_t, Clock::time_point> started;
   int interrupted_runs = 0;
   auto on_start = [&](std::size_t i) {
@@ -209,10 +206,12 @@ void runLocal(Prepared& p, int jobs, bool quiet) {
     record(cat, todo[i].id, out, st, wall, quiet);
     ++(cat.status(todo[i].id) == RunStatus::kDone ? prog.done : prog.failed);
   };
-  const auto interrupted = runJobs(specs, jobs, on_start, on_finish, show,
-                                   [] { return scenarios::stopRequested() != 0; });
-  for (std::size_t i : interrupted) cat.markQueued(todo[i].id);
-  stop.reset();
+  std::vector<std::size_t> interrupted;
+  {
+    const scenarios::StopOnSignals stop;  // until the jobs have ended
+    interrupted = runJobs(specs, jobs, on_start, on_finish, show, scenarios::stopRequested);
+    for (std::size_t i : interrupted) cat.markQueued(todo[i].id);
+  }
   if (tty && !quiet) std::cerr << "\n";
   if (!interrupted.empty() || interrupted_runs > 0 || scenarios::stopRequested()) {
     std::cerr << fmt::format("campaign {}: interrupted; run the same command to resume.\n",

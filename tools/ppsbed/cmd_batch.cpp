@@ -196,13 +196,12 @@ class BatchRun {
   std::optional<std::size_t> runAll() {
     std::vector<std::size_t> interrupted;
     {
-      ppsbed::scenarios::clearStopRequest();
       const ppsbed::scenarios::StopOnSignals stop;
       show(true);
       interrupted = bt::runJobs(
           q_.specs, a_.jobs, [&](std::size_t i) { onStart(i); },
           [&](std::size_t i, bt::ExitStatus st) { onFinish(i, st); }, [&] { show(false); },
-          [] { return ppsbed::scenarios::stopRequested() != 0; });
+          ppsbed::scenarios::stopRequested);
       for (std::size_t i : interrupted) catalog_.markQueued(q_.todo[i]->id);
     }
     if (tty_ && !a_.quiet) std::cerr << "\n";

@@ -142,11 +142,10 @@ std::vector<bt::ExitStatus> runPlan(const std::vector<Planned>& plan, int jobs,
   std::vector<bt::ProcessSpec> specs;
   for (const auto& p : plan) specs.push_back(p.spec);
   std::vector<bt::ExitStatus> status(plan.size());
-  ppsbed::scenarios::clearStopRequest();
   const ppsbed::scenarios::StopOnSignals stop;
   bt::runJobs(
       specs, jobs, nullptr, [&](std::size_t i, bt::ExitStatus st) { status[i] = st; }, nullptr,
-      [] { return ppsbed::scenarios::stopRequested() != 0; });
+      ppsbed::scenarios::stopRequested);
   if (const int signal = ppsbed::scenarios::stopRequested()) {
     std::cerr << fmt::format(
         "regress: interrupted by {}; {}\n", signal == SIGINT ? "SIGINT" : "SIGTERM",

@@ -42,7 +42,6 @@ ppsbed::scenarios::RunResult runWithStatus(const ppsbed::scenarios::Scenario& s,
   namespace fs = std::filesystem;
   // Only a folder this run made or was allowed to replace gets a failure summary.
   const bool ours = !ppsbed::core::input::pathExists(o.out_dir) || o.force;
-  sc::clearStopRequest();
   sc::StopOnSignals signals;
   try {
     return sc::runScenario(s, o);
