@@ -15,6 +15,10 @@ void applyPerceptionProfile(const std::string& profile, PerceptionConfig& c) {
   c.stereo.skeleton.surface_to_centre = false;
   c.stereo.skeleton.temporal = core::stereo::Skeleton3DParams::Temporal::kMedian;
   c.stereo.rectify.alpha = -1.0;  // OpenCV's default scaling: the paper does not set one
+  // The paper drops keypoints below a confidence floor it does not give: here the network's
+  // own line between seen and not seen.
+  c.keypoints.blazepose.visibility_min = 0.5;
+  c.stereo.skeleton.min_confidence = 0.5;
 }
 
 PerceptionConfig perceptionConfig(const Scenario& s) {

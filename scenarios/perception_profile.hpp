@@ -7,9 +7,13 @@
 //               the plausibility stage on (perception.stereo.plausibility), the paper's
 //               limb-length rules off (they set a 1.6 m person's shoulders 0.5 m apart and
 //               doubled the shoulders' error; the plausibility stage drops such limbs
-//               instead).
+//               instead), keypoints down to confidence 0.1 measured (pose.blazepose.
+//               visibility_min, stereo.skeleton.min_confidence: a weakly seen hand is a
+//               few pixels off, and the plausibility stage's `unconfirmed` check, not the
+//               confidence, holds back the network's guesses).
 //   paper       the paper's perception whatever those keys say: the hand at the wrist, the
-//               mean of the 7 × 7 window, the paper's limb rules, no plausibility stage.
+//               mean of the 7 × 7 window, the paper's limb rules, no plausibility stage,
+//               keypoints below confidence 0.5 dropped, OpenCV's default rectification.
 // The other keys (model, window, median filter, SGBM, ...) apply to both.
 #include <string>
 

@@ -17,6 +17,9 @@ TEST(PerceptionProfile, NearFieldIsTheDefaultAndKeepsTheKeys) {
   EXPECT_EQ(c.keypoints.blazepose.hand_point, core::keypoints::HandPoint::kCentre);
   EXPECT_TRUE(c.stereo.plausibility.enabled);
   EXPECT_FALSE(c.stereo.skeleton.limbs.enabled);
+  EXPECT_EQ(c.keypoints.blazepose.visibility_min, 0.1);  // weakly seen keypoints measured
+  EXPECT_EQ(c.stereo.skeleton.min_confidence, 0.1);
+  EXPECT_EQ(c.stereo.plausibility.confirm_confidence, 0.5);
   const PerceptionConfig d =
       perceptionConfig(loadScenario(staticReach(), {"perception.stereo.plausibility.enabled=false",
                                                     "perception.pose.hand_point=wrist",
@@ -37,6 +40,8 @@ TEST(PerceptionProfile, PaperForcesThePapersPipeline) {
   EXPECT_EQ(c.stereo.skeleton.sampling, core::stereo::WindowSampling::kMean);
   EXPECT_EQ(c.stereo.skeleton.hand_slide, 0.0);
   EXPECT_EQ(c.stereo.rectify.alpha, -1.0);  // OpenCV's default scaling, not near_field's 0.5
+  EXPECT_EQ(c.keypoints.blazepose.visibility_min, 0.5);  // its confidence floor, not 0.1
+  EXPECT_EQ(c.stereo.skeleton.min_confidence, 0.5);
   EXPECT_EQ(c.stereo.skeleton.window, 7);   // untouched keys stay
 }
 

@@ -29,7 +29,10 @@ struct BlazePoseParams {
   int threads = 2;        // OpenCV threads (cv::setNumThreads, process-wide)
   double detector_score_min = 0.5;
   double pose_presence_min = 0.5;
-  double visibility_min = 0.5;
+  // Low on purpose: a hand hanging at the body's side, seen but at 0.2-0.4 "visibility", is
+  // 3-8 px off; the plausibility stage, not the network's own doubt, decides what passes
+  // (its `unconfirmed` check holds back the network's guesses). The paper profile: 0.5.
+  double visibility_min = 0.1;
   bool refine_from_heatmap = true;            // MediaPipe's heatmap refinement of the landmarks
   HandPoint hand_point = HandPoint::kCentre;  // landmarks.hpp
   // The tracked ROI grows to keep this frame's wrist and hand landmarks inside it (10 %

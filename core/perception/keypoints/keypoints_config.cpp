@@ -28,7 +28,10 @@ cfg::NodePtr keypointsSchema() {
              {"pose_presence_min",
               cfg::Double(0.5, "pose flag below which tracking is lost", 0.0, 1.0)},
              {"visibility_min",
-              cfg::Double(0.5, "landmark visibility below which a keypoint is invalid", 0.0, 1.0)},
+              cfg::Double(BlazePoseParams{}.visibility_min,
+                          "landmark visibility below which a keypoint is invalid (the stereo "
+                          "stage's skeleton.min_confidence applies after it)",
+                          0.0, 1.0)},
              {"refine_from_heatmap",
               cfg::Bool(true, "refine landmarks from the network's heatmaps (as MediaPipe)")},
              {"roi_keep_hands",

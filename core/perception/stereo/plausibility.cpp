@@ -113,6 +113,8 @@ void checkPlausibilityParams(const PlausibilityParams& p) {
     msg << "reacquire_s must be > 0, got " << p.reacquire_s;
   else if (p.reacquire_frames < 1)
     msg << "reacquire_frames must be ≥ 1, got " << p.reacquire_frames;
+  else if (!(p.confirm_confidence >= 0.0 && p.confirm_confidence <= 1.0))
+    msg << "confirm_confidence must be in [0, 1], got " << p.confirm_confidence;
   if (!msg.str().empty()) throw StereoInputError("stereo: plausibility " + msg.str());
 }
 
@@ -353,6 +355,19 @@ void PlausibilityGate::checkSpeed(const Skeleton3D& raw,
   }
 }
 
+// After checkSpeed: a reference still held there is a track the keypoint continues (it
+// passed the speed check against it, or it would have a reason by now).
+void PlausibilityGate::checkConfirmed(const Keypoints2D& keypoints, const Skeleton3D& raw,
+                                      const std::array<bool, kNumKeypoints>& anchored,
+                                      std::array<int, kNumKeypoints>& reason) const {
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    if (!raw.points[k].valid || reason[k] != kNone) continue;
+    if (keypoints.points[k].confidence >= params_.confirm_confidence) continue;
+    if (!anchored[k] && !tracks_[k].has_ref)
+      reason[k] = static_cast<int>(Implausible::kUnconfirmed);
+  }
+}
+
 // A limb is learned from frames where its left and right twins agree (a body is nearly
 // symmetric; one side hidden behind or taking its depth from something else does not
 // agree) — or alone where its twin is not seen at all (an arm behind the robot's) —, the
@@ -456,6 +471,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   for (int k = 0; k < kNumKeypoints; ++k)
     if (!isTrunk(k)) anchored[k] = raw.points[k].valid && reason[k] == kNone && !weak[k];
   checkSpeed(raw, anchored, reason);
+  checkConfirmed(keypoints, raw, anchored, reason);
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid) continue;
     if (reason[k] != kNone) {

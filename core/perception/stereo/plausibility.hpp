@@ -47,6 +47,13 @@
 //                  of the other arm (its keypoints or the segments between them), or of an
 //                  elbow or hand of the other arm held better (by its parent's length): the
 //                  network labelled one part twice.
+//   unconfirmed    the network is unsure of it (its 2D confidence below confirm_confidence)
+//                  and nothing else vouches for it: no accepted neighbour holds it at this
+//                  person's length (as `anchored` above) and it does not continue its own
+//                  track (a reference it passed the speed check against). A keypoint the
+//                  network guesses where it sees no limb — a hand hanging below the image
+//                  put on the person's chest — starts nothing; a weakly seen hand on its
+//                  arm's or its own track goes on. (Checked last.)
 // Limb lengths of this person are learned online from the accepted measurements whose
 // length lies in the anthropometric range of that limb (kLimbPriors) and agrees with its
 // left/right twin within `symmetry` (the widths: when the two trunk sides agree): the median
@@ -73,11 +80,13 @@ enum class Implausible : int {
   kOccluded,
   kLimbLength,
   kDuplicate,
-  kSpeed
+  kSpeed,
+  kUnconfirmed
 };
-inline constexpr int kNumImplausible = 7;
+inline constexpr int kNumImplausible = 8;
 inline constexpr std::array<std::string_view, kNumImplausible> kImplausibleNames = {
-    "outside_image", "self", "background", "occluded", "limb_length", "duplicate", "speed"};
+    "outside_image", "self", "background", "occluded",   "limb_length",
+    "duplicate",     "speed", "unconfirmed"};
 
 struct PlausibilityParams {
   bool enabled = true;
@@ -97,6 +106,8 @@ struct PlausibilityParams {
   double speed_margin_m = 0.06;
   double reacquire_s = 0.5;
   int reacquire_frames = 4;
+  // Below this 2D confidence a keypoint needs a neighbour or its own track (unconfirmed).
+  double confirm_confidence = 0.5;
 };
 
 // Throws StereoInputError naming the field if a parameter is out of range.
@@ -187,6 +198,9 @@ class PlausibilityGate {
                        std::array<int, kNumKeypoints>& reason) const;
   void checkSpeed(const Skeleton3D& raw, const std::array<bool, kNumKeypoints>& anchored,
                   std::array<int, kNumKeypoints>& reason);
+  void checkConfirmed(const Keypoints2D& keypoints, const Skeleton3D& raw,
+                      const std::array<bool, kNumKeypoints>& anchored,
+                      std::array<int, kNumKeypoints>& reason) const;
   void learn(const Skeleton3D& accepted);
 
   PlausibilityParams params_;

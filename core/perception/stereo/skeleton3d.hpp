@@ -53,7 +53,7 @@ struct Skeleton3DParams {
   // perception.profile (no key of its own: the resolved config of other runs stays the same).
   bool surface_to_centre = true;
   double max_depth_m = 5.0;     // valid depth is (0, max_depth_m] along +z of Cl'
-  double min_confidence = 0.5;  // 2D keypoints below are dropped
+  double min_confidence = 0.1;  // 2D keypoints below are dropped (see BlazePoseParams)
   int min_valid_samples = 1;    // of the window's samples
   LimbConstraintParams limbs;
   int median_window = 9;  // frames, 1 … kMaxMedianWindow (1 = no filter)

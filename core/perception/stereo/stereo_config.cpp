@@ -165,7 +165,12 @@ cfg::NodePtr plausibilitySchema() {
                                    "after this long (s)",
                                    0.01, 10.0)},
        {"reacquire_frames",
-        cfg::Int(g.reacquire_frames, "... or after this many speed rejections in a row", 1, 1000)}},
+        cfg::Int(g.reacquire_frames, "... or after this many speed rejections in a row", 1, 1000)},
+       {"confirm_confidence",
+        cfg::Double(g.confirm_confidence,
+                    "below this 2D confidence a keypoint needs an accepted neighbour or its own "
+                    "track",
+                    0.0, 1.0)}},
       "the plausibility stage: drops measured keypoints inconsistent with the body");
 }
 
@@ -225,6 +230,7 @@ PlausibilityParams plausibilityFromNode(const YAML::Node& g) {
   p.speed_margin_m = g["speed_margin_m"].as<double>();
   p.reacquire_s = g["reacquire_s"].as<double>();
   p.reacquire_frames = g["reacquire_frames"].as<int>();
+  p.confirm_confidence = g["confirm_confidence"].as<double>();
   return p;
 }
 

@@ -13,7 +13,7 @@ TEST(KeypointsConfig, DefaultsAreBlazePoseLite) {
   EXPECT_EQ(c.backend, "blazepose");
   EXPECT_EQ(c.blazepose.model, LandmarkModel::kLite);
   EXPECT_EQ(c.blazepose.threads, 2);
-  EXPECT_DOUBLE_EQ(c.blazepose.visibility_min, 0.5);
+  EXPECT_DOUBLE_EQ(c.blazepose.visibility_min, 0.1);  // the plausibility stage decides
   EXPECT_DOUBLE_EQ(c.oracle.noise_px, 1.0);
   EXPECT_DOUBLE_EQ(c.latency_s, 0.0);
 }

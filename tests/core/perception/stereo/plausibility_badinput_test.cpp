@@ -41,6 +41,8 @@ TEST(PlausibilityBadInput, ParametersOutOfRangeNameTheField) {
   EXPECT_NE(err([](auto& p) { p.reacquire_s = 0.0; }).find("reacquire_s"), std::string::npos);
   EXPECT_NE(err([](auto& p) { p.reacquire_frames = 0; }).find("reacquire_frames"),
             std::string::npos);
+  EXPECT_NE(err([](auto& p) { p.confirm_confidence = 1.5; }).find("confirm_confidence"),
+            std::string::npos);
   EXPECT_EQ(err([](auto&) {}), "");
 }
 
@@ -58,4 +60,6 @@ TEST(PlausibilityBadInput, ConfigErrorsNameFileAndKey) {
   EXPECT_NE(m.find("did you mean 'enabled'"), std::string::npos) << m;
   m = err("plausibility: {learn_samples: 0}");
   EXPECT_NE(m.find("plausibility.learn_samples"), std::string::npos) << m;
+  m = err("plausibility: {confirm_confidence: -0.1}");
+  EXPECT_NE(m.find("plausibility.confirm_confidence"), std::string::npos) << m;
 }

@@ -479,3 +479,68 @@ TEST(Plausibility, AnElbowItsShoulderDoesNotHoldDoesNotVetoItsHand) {
             1);
   EXPECT_EQ(counts.total(), 1);
 }
+
+// A hand the network is unsure of (confidence 0.2, below confirm_confidence 0.5) that nothing
+// vouches for — its elbow not seen, no track of its own (first seen now) — is a guess: it goes
+// as unconfirmed, though it lies within the whole arm's reach. The same hand seen at 0.6
+// passes; so does the unsure one held by its elbow at this person's forearm length.
+TEST(Plausibility, AnUnsureHandWithNothingToVouchForItIsUnconfirmed) {
+  Rig rig;
+  st::PlausibilityParams params;
+  const auto p = personInCamera();
+  const auto run = [&](double confidence, bool elbow_seen) {
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    for (int i = 0; i < params.learn_samples; ++i) {  // the hands not seen yet: no track
+      Frame f = frameOf(rig, p, i * kDt);
+      for (Keypoint k : {Keypoint::kLeftHand, Keypoint::kRightHand})
+        f.raw.points[I(k)].valid = false;
+      gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+    }
+    Frame f = frameOf(rig, p, params.learn_samples * kDt);
+    f.raw.points[I(Keypoint::kRightHand)].valid = false;
+    f.kp.points[I(Keypoint::kLeftHand)].confidence = confidence;
+    if (!elbow_seen) f.raw.points[I(Keypoint::kLeftElbow)].valid = false;
+    gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+    return std::pair{f.raw.points[I(Keypoint::kLeftHand)].valid, counts};
+  };
+  const auto [unsure_alone, c1] = run(0.2, false);
+  EXPECT_FALSE(unsure_alone);
+  EXPECT_EQ(c1.dropped[static_cast<int>(st::Implausible::kUnconfirmed)][I(Keypoint::kLeftHand)],
+            1);
+  EXPECT_EQ(c1.total(), 1);
+  const auto [seen_alone, c2] = run(0.6, false);
+  EXPECT_TRUE(seen_alone);
+  EXPECT_EQ(c2.total(), 0);
+  const auto [unsure_held, c3] = run(0.2, true);
+  EXPECT_TRUE(unsure_held);
+  EXPECT_EQ(c3.total(), 0);
+}
+
+// An unsure hand that goes on along its own track passes without its elbow: the hand hanging
+// at the side of a person half outside the image, its elbow lost, moving 2 cm a frame from
+// where it was last accepted (well within the speed bound). Gone for longer than
+// reacquire_s, its track expires, and back unsure and alone it is held back.
+TEST(Plausibility, AnUnsureHandOnItsOwnTrackPassesUntilTheTrackExpires) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  double time = learn(gate, rig, params.learn_samples, counts);
+  auto p = personInCamera();
+  const auto unsureAlone = [&](double at) {
+    Frame f = frameOf(rig, p, at);
+    f.raw.points[I(Keypoint::kLeftElbow)].valid = false;
+    f.kp.points[I(Keypoint::kLeftHand)].confidence = 0.2;
+    gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+    return f.raw.points[I(Keypoint::kLeftHand)].valid;
+  };
+  for (int i = 1; i <= 10; ++i) {
+    p[I(Keypoint::kLeftHand)].x() += 0.02;
+    EXPECT_TRUE(unsureAlone(time += kDt)) << i;
+  }
+  EXPECT_EQ(counts.total(), 0);
+  EXPECT_FALSE(unsureAlone(time + params.reacquire_s + kDt));
+  EXPECT_EQ(counts.of(st::Implausible::kUnconfirmed), 1);
+  EXPECT_EQ(counts.total(), 1);
+}

@@ -226,8 +226,8 @@ TEST(MeasureSkeleton, ValidityRules) {
   p.min_valid_samples = 9;
   st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv), p, raw, info);
   EXPECT_FALSE(raw.points[0].valid);
-  // Low confidence: dropped before any lookup.
-  st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv, 0.2), {}, raw, info);
+  // Below min_confidence (0.1 by default): dropped before any lookup.
+  st::measureSkeleton(s.rect, disp, oneKeypoint(Keypoint::kHead, uv, 0.05), {}, raw, info);
   EXPECT_FALSE(raw.points[0].valid);
   EXPECT_EQ(info.inputs, 0);
   // Depth beyond 5 m: invalid.
