@@ -42,7 +42,7 @@ TEST(PerceptionProfile, PaperForcesThePapersPipeline) {
   EXPECT_EQ(c.stereo.rectify.alpha, -1.0);  // OpenCV's default scaling, not near_field's 0.5
   EXPECT_EQ(c.keypoints.blazepose.visibility_min, 0.5);  // its confidence floor, not 0.1
   EXPECT_EQ(c.stereo.skeleton.min_confidence, 0.5);
-  EXPECT_EQ(c.stereo.skeleton.window, 7);   // untouched keys stay
+  EXPECT_EQ(c.stereo.skeleton.window, 7);  // untouched keys stay
 }
 
 TEST(PerceptionProfileBadInput, AnUnknownProfileNamesTheKey) {

@@ -85,8 +85,8 @@ enum class Implausible : int {
 };
 inline constexpr int kNumImplausible = 8;
 inline constexpr std::array<std::string_view, kNumImplausible> kImplausibleNames = {
-    "outside_image", "self", "background", "occluded",   "limb_length",
-    "duplicate",     "speed", "unconfirmed"};
+    "outside_image", "self",      "background", "occluded",
+    "limb_length",   "duplicate", "speed",      "unconfirmed"};
 
 struct PlausibilityParams {
   bool enabled = true;

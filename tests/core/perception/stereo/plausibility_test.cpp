@@ -506,8 +506,7 @@ TEST(Plausibility, AnUnsureHandWithNothingToVouchForItIsUnconfirmed) {
   };
   const auto [unsure_alone, c1] = run(0.2, false);
   EXPECT_FALSE(unsure_alone);
-  EXPECT_EQ(c1.dropped[static_cast<int>(st::Implausible::kUnconfirmed)][I(Keypoint::kLeftHand)],
-            1);
+  EXPECT_EQ(c1.dropped[static_cast<int>(st::Implausible::kUnconfirmed)][I(Keypoint::kLeftHand)], 1);
   EXPECT_EQ(c1.total(), 1);
   const auto [seen_alone, c2] = run(0.6, false);
   EXPECT_TRUE(seen_alone);
