@@ -261,13 +261,14 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // Issue 16's targets for what the PPS gets (perception_error_m, scored against the rig's
 // anatomy): in every scenario the p99 of the passed keypoints <= 0.25 m; the hands' median
 // <= 5 cm at >= 0.5 m from the eye with <= 20 % dropout, <= 10 cm at 0.3-0.5 m. The far
-// hands' dropout is counted over the frames with the whole hand in the image
-// (`dropout_in_view`): in hand_vs_head they hang at the image's bottom edge, and over every
-// frame with the hand's centre in view their dropout is 7 % and 24 %; with the whole hand
-// in it 0 % and 12.5 % (both asserted). circle's left hand beyond 0.5 m is never wholly in
-// view (it hangs at the bottom edge): its dropout over all frames is asserted.
-// Not met, a finding (results/perception/README.md): static_reach's hands at >= 0.5 m, seen
-// only while the person stands half outside the image.
+// hands' dropout is asserted over every frame with the hand's centre in view (in
+// hand_vs_head 6 % and 19 %: they hang at the image's bottom edge) and over the frames with
+// the whole hand in the image (`dropout_in_view`, 0 % and 12.5 %). circle's left hand beyond
+// 0.5 m is never wholly in view (it hangs at the bottom edge). static_reach's far right hand
+// (seen only while the person stands half outside the image, its elbow lost): 0 % dropout,
+// asserted; its median, 5.5 cm, misses the 5 cm by the frames where the network puts it on
+// the forearm, 15-20 cm nearer (results/perception/README.md), and its left hand is that far
+// in 3 frames: not asserted, a finding.
 void expectPerceptionTargets(const std::string& scenario, const json& pe) {
   EXPECT_LE(pe["all"]["p99"].get<double>(), 0.25) << pe["all"].dump();
   const auto bin = [&](const char* hand, const char* range) -> const json& {
@@ -282,12 +283,13 @@ void expectPerceptionTargets(const std::string& scenario, const json& pe) {
     if (scenario != "static_reach") {
       ASSERT_TRUE(pe[hand]["by_range"].contains(">=0.5")) << hand;
       EXPECT_LE(bin(hand, ">=0.5")["median"].get<double>(), 0.05) << hand;
-    }
-    if (scenario == "circle") {
       EXPECT_LE(bin(hand, ">=0.5")["dropout"].get<double>(), 0.2) << hand;
     }
   }
-  if (scenario != "static_reach") expectDropoutInView("r_hand");
+  expectDropoutInView("r_hand");
+  if (scenario == "static_reach") {
+    EXPECT_LE(bin("r_hand", ">=0.5")["dropout"].get<double>(), 0.2);
+  }
   if (scenario == "hand_vs_head") expectDropoutInView("l_hand");
   ASSERT_TRUE(pe["l_hand"]["by_range"].contains("0.3-0.5"));
   EXPECT_LE(bin("l_hand", "0.3-0.5")["median"].get<double>(), 0.10);

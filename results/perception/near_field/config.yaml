@@ -132,7 +132,7 @@ perception:
       threads: 2
       detector_score_min: 0.5
       pose_presence_min: 0.5
-      visibility_min: 0.5
+      visibility_min: 0.1
       refine_from_heatmap: true
       roi_keep_hands: false
     oracle2d:
@@ -168,7 +168,7 @@ perception:
       sampling: median
       band_m: 0.06
       max_depth_m: 5
-      min_confidence: 0.5
+      min_confidence: 0.1
       min_valid_samples: 1
       limb_constraints: false
       hand_beyond_wrist_m: 0.05
@@ -197,6 +197,7 @@ perception:
       speed_margin_m: 0.06
       reacquire_s: 0.5
       reacquire_frames: 4
+      confirm_confidence: 0.5
 render:
   width: 320
   height: 240

@@ -11,13 +11,13 @@ robot:
   urdf: ""
   position: [0, 0, 1.25]
   initial_joints_deg:
-    l_shoulder_pitch: -27.800000000000001
-    l_shoulder_roll: 24.899999999999999
+    l_shoulder_pitch: -27.8
+    l_shoulder_roll: 24.9
     l_shoulder_yaw: -1.8
     l_elbow: 77.5
-    l_wrist_prosup: -16.300000000000001
+    l_wrist_prosup: -16.3
     l_wrist_pitch: 6.5
-    l_wrist_yaw: 21.699999999999999
+    l_wrist_yaw: 21.7
     r_shoulder_pitch: 5
     r_shoulder_roll: 35
     r_elbow: 15
@@ -33,8 +33,8 @@ human:
   file: ""
   bone_map: ""
   rig: ""
-  height: 1.6000000000000001
-  position: [-0.65000000000000002, -0.050000000000000003, 0]
+  height: 1.6
+  position: [-0.65, -0.05, 0]
   heading_deg: 0
   interpolation: minimum_jerk
   keyframes:
@@ -43,68 +43,68 @@ human:
     - t: 0
       offset: [0, 0, 0]
       heading_deg: 0
-    - t: 5.4000000000000004
+    - t: 5.4
       offset: [0, 0, 0]
       heading_deg: 0
-    - t: 6.2000000000000002
-      offset: [0.10000000000000001, 0, 0]
+    - t: 6.2
+      offset: [0.1, 0, 0]
       heading_deg: 0
-    - t: 10.199999999999999
-      offset: [0.10000000000000001, 0, 0]
+    - t: 10.2
+      offset: [0.1, 0, 0]
       heading_deg: 0
-    - t: 10.699999999999999
-      offset: [-0.14999999999999999, 0, 0]
+    - t: 10.7
+      offset: [-0.15, 0, 0]
       heading_deg: 0
     - t: 11.4
-      offset: [-0.14999999999999999, 0.25, 0]
+      offset: [-0.15, 0.25, 0]
       heading_deg: 0
-    - t: 11.800000000000001
-      offset: [-0.050000000000000003, 0.25, 0]
+    - t: 11.8
+      offset: [-0.05, 0.25, 0]
       heading_deg: 0
     - t: 12
-      offset: [-0.050000000000000003, 0.25, 0]
+      offset: [-0.05, 0.25, 0]
       heading_deg: 0
-    - t: 15.199999999999999
-      offset: [0.050000000000000003, 0.10000000000000001, 0]
+    - t: 15.2
+      offset: [0.05, 0.1, 0]
       heading_deg: 0
-    - t: 16.199999999999999
-      offset: [0.050000000000000003, 0.10000000000000001, 0]
+    - t: 16.2
+      offset: [0.05, 0.1, 0]
       heading_deg: 0
     - t: 17
-      offset: [-0.050000000000000003, 0.25, 0]
+      offset: [-0.05, 0.25, 0]
       heading_deg: 0
   targets:
     - part: l_hand
       frame: l_palm
-      p: [0.0111, 0, -0.063399999999999998]
-      t_arrive: 3.6000000000000001
+      p: [0.0111, 0, -0.0634]
+      t_arrive: 3.6
       hold: 1
       back: true
       speed: 0.25
-      from: [0.1928, 0, -0.45319999999999999]
-      start_speed: 0.40000000000000002
+      from: [0.1928, 0, -0.4532]
+      start_speed: 0.4
     - part: l_hand
       frame: root
-      p: [-0.24399999999999999, -0.107, 0.10000000000000001]
-      t_arrive: 8.4000000000000004
-      hold: 0.80000000000000004
+      p: [-0.244, -0.107, 0.1]
+      t_arrive: 8.4
+      hold: 0.8
       back: true
       speed: 0.25
-      from: [-0.28000000000000003, 0.22, 0.115]
-      start_speed: 0.40000000000000002
+      from: [-0.28, 0.22, 0.115]
+      start_speed: 0.4
     - part: head
       frame: l_palm
       t_arrive: 15.4
-      hold: 0.59999999999999998
+      hold: 0.6
       back: true
       speed: 0.12
-      start_speed: 0.29999999999999999
+      start_speed: 0.3
       approach:
         azimuth_deg: -20
         elevation_deg: -60
         start_distance: 0.5
         overshoot: 0
-        aim: [-0.018499999999999999, 0, 0]
+        aim: [-0.0185, 0, 0]
   bvh:
     file: ""
     bone_map: ""
@@ -116,11 +116,11 @@ human:
 perception:
   keypoints: blazepose
   profile: paper
-  latency_s: 0.033000000000000002
+  latency_s: 0.033
   valence:
     {}
-  obstacle_radius_m: 0.035000000000000003
-  hold_s: 0.20000000000000001
+  obstacle_radius_m: 0.035
+  hold_s: 0.2
   oracle:
     noise_m: 0
     dropout: 0
@@ -132,7 +132,7 @@ perception:
       threads: 2
       detector_score_min: 0.5
       pose_presence_min: 0.5
-      visibility_min: 0.5
+      visibility_min: 0.1
       refine_from_heatmap: true
       roi_keep_hands: false
     oracle2d:
@@ -142,9 +142,9 @@ perception:
   stereo:
     roi_margin_px: 32
     rectify:
-      alpha: -1
-      recompute_tol_rad: 0.0001
-      recompute_tol_m: 1.0000000000000001e-05
+      alpha: 0.5
+      recompute_tol_rad: 1e-04
+      recompute_tol_m: 1e-05
       max_relative_rotation_deg: 60
       max_baseline_angle_deg: 45
     sgbm:
@@ -164,17 +164,17 @@ perception:
     skeleton:
       window: 7
       step: 2
-      hand_slide: 0.59999999999999998
+      hand_slide: 0.6
       sampling: median
-      band_m: 0.059999999999999998
+      band_m: 0.06
       max_depth_m: 5
-      min_confidence: 0.5
+      min_confidence: 0.1
       min_valid_samples: 1
       limb_constraints: false
-      hand_beyond_wrist_m: 0.050000000000000003
+      hand_beyond_wrist_m: 0.05
       median_window: 9
-      hold_time_s: 0.20000000000000001
-      obstacle_radius_m: 0.035000000000000003
+      hold_time_s: 0.2
+      obstacle_radius_m: 0.035
       valence:
         {}
       obstacle_parts:
@@ -182,35 +182,36 @@ perception:
     plausibility:
       enabled: true
       image_margin_px: 3
-      self_margin_m: 0.040000000000000001
-      background_m: 0.34999999999999998
+      self_margin_m: 0.04
+      background_m: 0.35
       occluder_m: 0.25
-      duplicate_m: 0.059999999999999998
+      duplicate_m: 0.06
       trunk_tolerance: 0.12
-      trunk_tolerance_m: 0.040000000000000001
-      symmetry: 0.14999999999999999
+      trunk_tolerance_m: 0.04
+      symmetry: 0.15
       disparity_noise_px: 0.25
-      limb_tolerance: 0.20000000000000001
-      limb_tolerance_m: 0.050000000000000003
+      limb_tolerance: 0.2
+      limb_tolerance_m: 0.05
       learn_samples: 10
       max_speed_mps: 2.5
-      speed_margin_m: 0.059999999999999998
+      speed_margin_m: 0.06
       reacquire_s: 0.5
       reacquire_frames: 4
+      confirm_confidence: 0.5
 render:
   width: 320
   height: 240
-  fx: 257.33999999999997
-  fy: 257.33999999999997
+  fx: 257.34
+  fy: 257.34
   cx: 160
   cy: 120
   table: true
   table_height: 0.75
-  table_centre: [-0.55000000000000004, 0]
-  table_size: [0.40000000000000002, 1]
+  table_centre: [-0.55, 0]
+  table_size: [0.4, 1]
 pps:
   profile: hri2018
-  threshold: 0.20000000000000001
+  threshold: 0.2
   models_dir: ""
 control:
   avoidance: true
@@ -224,22 +225,23 @@ control:
   joint_limit_margin_deg: 0
   shoulder_cable_constraints: true
   position_weight: 1
-  orientation_weight: 0.10000000000000001
-  damping: 0.0001
+  orientation_weight: 0.1
+  damping: 1e-04
   orientation: [0, -2.2211060060879837, 2.2211060060879837]
   track_orientation: true
   avoidance_params:
     law: normalized
     gain: 1
     damping: 0.02
-    activation_threshold: 0.20000000000000001
+    activation_threshold: 0.2
     activation_cap: 0
     switch: ramp
-    ramp_width: 0.050000000000000003
-    ramp_speed_deg: 2.8650000000000002
-    attack_time: 0.10000000000000001
+    ramp_width: 0.05
+    ramp_speed_deg: 2.865
+    attack_time: 0.1
     release_time: 0.5
-    hysteresis: 0.050000000000000003
+    sign_hold: true
+    hysteresis: 0.05
   filter:
     mode: target
     trajectory_time: 1
@@ -247,7 +249,7 @@ control:
   solver: active_set
   ipopt:
     tol: 0.001
-    constr_viol_tol: 9.9999999999999995e-07
+    constr_viol_tol: 1e-06
     acceptable_iter: 0
     mu_strategy: adaptive
     max_cpu_time_fraction: 0.75
@@ -256,18 +258,18 @@ control:
     new_application_per_solve: true
   reference:
     kind: static
-    target: [-0.29999999999999999, -0.14999999999999999, 0.10000000000000001]
-    circle_radius: 0.080000000000000002
-    circle_frequency: 0.27000000000000002
+    target: [-0.3, -0.15, 0.1]
+    circle_radius: 0.08
+    circle_frequency: 0.27
     waypoints:
       []
     feedforward: true
 safety:
-  human_speed: 1.6000000000000001
-  reaction_time: 0.10000000000000001
-  stopping_time: 0.29999999999999999
-  detection_capability: 0.040000000000000001
-  sensing_uncertainty: 0.035000000000000003
+  human_speed: 1.6
+  reaction_time: 0.1
+  stopping_time: 0.3
+  detection_capability: 0.04
+  sensing_uncertainty: 0.035
   robot_uncertainty: 0.01
 output:
   video: false
