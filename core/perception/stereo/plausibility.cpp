@@ -355,15 +355,14 @@ void PlausibilityGate::checkSpeed(const Skeleton3D& raw,
   }
 }
 
-// After checkSpeed: a reference still held there is a track the keypoint continues (it
-// passed the speed check against it, or it would have a reason by now).
+// Its own track does not vouch for an unsure keypoint: below the image the network goes on
+// guessing a hand close to where it was last seen, and the guesses pass the speed check.
 void PlausibilityGate::checkConfirmed(const Keypoints2D& keypoints, const Skeleton3D& raw,
                                       const std::array<bool, kNumKeypoints>& anchored,
                                       std::array<int, kNumKeypoints>& reason) const {
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid || reason[k] != kNone) continue;
-    if (keypoints.points[k].confidence >= params_.confirm_confidence) continue;
-    if (!anchored[k] && !tracks_[k].has_ref)
+    if (keypoints.points[k].confidence < params_.confirm_confidence && !anchored[k])
       reason[k] = static_cast<int>(Implausible::kUnconfirmed);
   }
 }

@@ -48,12 +48,13 @@
 //                  elbow or hand of the other arm held better (by its parent's length): the
 //                  network labelled one part twice.
 //   unconfirmed    the network is unsure of it (its 2D confidence below confirm_confidence)
-//                  and nothing else vouches for it: no accepted neighbour holds it at this
-//                  person's length (as `anchored` above) and it does not continue its own
-//                  track (a reference it passed the speed check against). A keypoint the
-//                  network guesses where it sees no limb — a hand hanging below the image
-//                  put on the person's chest — starts nothing; a weakly seen hand on its
-//                  arm's or its own track goes on. (Checked last.)
+//                  and no accepted neighbour holds it at this person's length (`anchored`:
+//                  a trunk point in the largest consistent trunk subset, a limb's end at
+//                  its parent's length). A keypoint the network guesses where it sees no
+//                  limb — a hand hanging below the image put on the person's chest — goes;
+//                  a weakly seen hand at its elbow's forearm length stays. Its own track
+//                  does not vouch for it: the guesses follow where the hand was last seen.
+//                  (Checked last.)
 // Limb lengths of this person are learned online from the accepted measurements whose
 // length lies in the anthropometric range of that limb (kLimbPriors) and agrees with its
 // left/right twin within `symmetry` (the widths: when the two trunk sides agree): the median
@@ -106,7 +107,7 @@ struct PlausibilityParams {
   double speed_margin_m = 0.06;
   double reacquire_s = 0.5;
   int reacquire_frames = 4;
-  // Below this 2D confidence a keypoint needs a neighbour or its own track (unconfirmed).
+  // Below this 2D confidence a keypoint needs an accepted neighbour (unconfirmed).
   double confirm_confidence = 0.5;
 };
 

@@ -168,8 +168,7 @@ cfg::NodePtr plausibilitySchema() {
         cfg::Int(g.reacquire_frames, "... or after this many speed rejections in a row", 1, 1000)},
        {"confirm_confidence",
         cfg::Double(g.confirm_confidence,
-                    "below this 2D confidence a keypoint needs an accepted neighbour or its own "
-                    "track",
+                    "below this 2D confidence a keypoint needs an accepted neighbour holding it",
                     0.0, 1.0)}},
       "the plausibility stage: drops measured keypoints inconsistent with the body");
 }

@@ -516,30 +516,27 @@ TEST(Plausibility, AnUnsureHandWithNothingToVouchForItIsUnconfirmed) {
   EXPECT_EQ(c3.total(), 0);
 }
 
-// An unsure hand that goes on along its own track passes without its elbow: the hand hanging
-// at the side of a person half outside the image, its elbow lost, moving 2 cm a frame from
-// where it was last accepted (well within the speed bound). Gone for longer than
-// reacquire_s, its track expires, and back unsure and alone it is held back.
-TEST(Plausibility, AnUnsureHandOnItsOwnTrackPassesUntilTheTrackExpires) {
+// Its own track does not vouch for an unsure hand: the hand seen surely and accepted for 10
+// frames without its elbow, then unsure (0.2), still where it was (well within the speed
+// bound), is unconfirmed; with its elbow back, holding it at its forearm length, it passes.
+TEST(Plausibility, AnUnsureHandItsElbowDoesNotHoldIsUnconfirmedEvenOnItsOwnTrack) {
   Rig rig;
   st::PlausibilityParams params;
   st::PlausibilityGate gate(params);
   st::PlausibilityCounts counts;
   double time = learn(gate, rig, params.learn_samples, counts);
-  auto p = personInCamera();
-  const auto unsureAlone = [&](double at) {
-    Frame f = frameOf(rig, p, at);
-    f.raw.points[I(Keypoint::kLeftElbow)].valid = false;
-    f.kp.points[I(Keypoint::kLeftHand)].confidence = 0.2;
+  const auto p = personInCamera();
+  const auto hand = [&](double confidence, bool elbow_seen) {
+    Frame f = frameOf(rig, p, time += kDt);
+    if (!elbow_seen) f.raw.points[I(Keypoint::kLeftElbow)].valid = false;
+    f.kp.points[I(Keypoint::kLeftHand)].confidence = confidence;
     gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
     return f.raw.points[I(Keypoint::kLeftHand)].valid;
   };
-  for (int i = 1; i <= 10; ++i) {
-    p[I(Keypoint::kLeftHand)].x() += 0.02;
-    EXPECT_TRUE(unsureAlone(time += kDt)) << i;
-  }
+  for (int i = 0; i < 10; ++i) EXPECT_TRUE(hand(0.9, false)) << i;  // sure: its track
   EXPECT_EQ(counts.total(), 0);
-  EXPECT_FALSE(unsureAlone(time + params.reacquire_s + kDt));
+  EXPECT_FALSE(hand(0.2, false));
   EXPECT_EQ(counts.of(st::Implausible::kUnconfirmed), 1);
+  EXPECT_TRUE(hand(0.2, true));
   EXPECT_EQ(counts.total(), 1);
 }
