@@ -259,11 +259,13 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // oracle's 0.03 m is asserted (measured: 0.028 m in static_reach), and in hand_vs_head the
 // head is kept at least 0.07 m off.
 // Issue 16's targets for what the PPS gets (perception_error_m, scored against the rig's
-// anatomy): in every scenario the p99 of the passed keypoints <= 0.25 m; the hands' median
+// anatomy): in every scenario the p99 of the passed keypoints whose truth is visible
+// <= 0.25 m (over every passed keypoint, the guessed hidden ones too, it is 0.43-0.78 m: not
+// scored in perception_error_m, results/perception/README.md); the hands' median
 // <= 5 cm at >= 0.5 m from the eye with <= 20 % dropout, <= 10 cm at 0.3-0.5 m. The far
 // hands' dropout is asserted over every frame with the hand's centre in view (in
-// hand_vs_head 6 % and 19 %: they hang at the image's bottom edge) and over the frames with
-// the whole hand in the image (`dropout_in_view`, 0 % and 12.5 %). circle's left hand beyond
+// hand_vs_head 11 % and 19 %: they hang at the image's bottom edge) and over the frames with
+// the whole hand in the image (`dropout_in_view`, 6 % and 12.5 %). circle's left hand beyond
 // 0.5 m is never wholly in view (it hangs at the bottom edge). static_reach's far right hand
 // (seen only while the person stands half outside the image): 18.8 % dropout with the whole
 // hand in view, asserted; over every frame 21.6 %, and its median, 10.5 cm, misses the 5 cm
