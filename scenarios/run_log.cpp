@@ -419,6 +419,10 @@ namespace {
 nlohmann::ordered_json statOf(const core::stereo::ErrorStats& e, double value) {
   return e.n > 0 ? nlohmann::ordered_json(round9(value)) : nlohmann::ordered_json(nullptr);
 }
+// The bound the perception targets put on the p99 of what the PPS gets (scenarios/README.md):
+// the hidden-truth estimates at least this far off are counted.
+constexpr double kFarOff_m = 0.25;
+constexpr const char* kFarOffKey = "samples_ge_0_25_m";
 nlohmann::ordered_json rateOf(int frames, double rate) {
   return frames > 0 ? nlohmann::ordered_json(round9(rate)) : nlohmann::ordered_json(nullptr);
 }
@@ -437,6 +441,12 @@ nlohmann::ordered_json RunLog::perceptionJson() const {
         {"median_2d_px", statOf(e.error2d_px, e.error2d_px.median)}};
     if (!camera_perception_) continue;
     entry["p99"] = statOf(e.error3d_m, e.error3d_m.p99);
+    const auto h = perception_errors_.hidden3d(static_cast<Keypoint>(k));
+    entry["hidden"] = {
+        {"median", statOf(h, h.median)},
+        {"p99", statOf(h, h.p99)},
+        {"samples", h.n},
+        {kFarOffKey, perception_errors_.hiddenAtLeast(static_cast<Keypoint>(k), kFarOff_m)}};
     for (int r = 0; r < core::stereo::kNumImplausible; ++r)
       entry["dropped"][std::string(core::stereo::kImplausibleNames[r])] =
           plausibility_.dropped[r][k];
@@ -465,6 +475,27 @@ nlohmann::ordered_json RunLog::perceptionJson() const {
                          {"p99", statOf(all, all.p99)},
                          {"max", statOf(all, all.max)},
                          {"samples", all.n}};
+    // What the network guessed for parts it could not see, and everything together.
+    const auto hid = perception_errors_.pooledHidden3d();
+    perception["hidden"] = {{"median", statOf(hid, hid.median)},
+                            {"p95", statOf(hid, hid.p95)},
+                            {"p99", statOf(hid, hid.p99)},
+                            {"max", statOf(hid, hid.max)},
+                            {"samples", hid.n},
+                            {kFarOffKey, perception_errors_.hiddenAtLeast(kFarOff_m)}};
+    // ... and how far from the person's true skeleton they lay: on the person (another
+    // part, mislabelled: still an obstacle where the person is) or off it (a phantom).
+    const auto off = perception_errors_.hiddenOffSkeleton();
+    perception["hidden"]["off_skeleton_median"] = statOf(off, off.median);
+    perception["hidden"]["off_skeleton_p99"] = statOf(off, off.p99);
+    perception["hidden"]["off_skeleton_ge_0_25_m"] =
+        perception_errors_.hiddenOffSkeletonAtLeast(kFarOff_m);
+    const auto passed = perception_errors_.pooledPassed3d();
+    perception["passed"] = {{"median", statOf(passed, passed.median)},
+                            {"p95", statOf(passed, passed.p95)},
+                            {"p99", statOf(passed, passed.p99)},
+                            {"max", statOf(passed, passed.max)},
+                            {"samples", passed.n}};
   }
   return perception;
 }

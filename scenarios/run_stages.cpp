@@ -48,9 +48,10 @@ namespace {
 // A perceived frame is scored, drawn into the video and queued for release.
 void finishFrame(const RunModel& m, RunState& s, const FrameTruth& ft, Perceived out,
                  const core::Keypoints2D& kp2d) {
-  s.log->perceptionErrors().add(out.skeleton, ft.truth, kp2d, ft.truth2d,
-                                ft.p_R_camera ? &*ft.p_R_camera : nullptr,
-                                ft.p_R_camera ? &ft.in_view : nullptr);
+  s.log->perceptionErrors().add(
+      out.skeleton, ft.truth, kp2d, ft.truth2d, ft.p_R_camera ? &*ft.p_R_camera : nullptr,
+      ft.p_R_camera ? &ft.in_view : nullptr,
+      ft.p_R_camera ? core::stereo::HiddenTruth::kScored : core::stereo::HiddenTruth::kAbsent);
   if (m.video) {
     drawVideoFrame(ft, kp2d, s.stereo ? &s.stereo->disparity() : nullptr, m.pps.threshold,
                    s.video_frame);

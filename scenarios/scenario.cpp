@@ -265,6 +265,33 @@ void parsePerception(const YAML::Node& perception, Scenario& s) {
   s.oracle_dropout = perception["oracle"]["dropout"].as<double>();
 }
 
+// A scenario sets its obstacles' hold time and radius once, under perception (hold_s,
+// obstacle_radius_m), for camera and oracle perception alike: the stereo skeleton's own
+// keys would be overridden by them, so setting those is an error, and the resolved document
+// (config.yaml) shows the values in use.
+void oneHoldAndRadius(const YAML::Node& given, Scenario& s) {
+  // A missing key of a const node is invalid: look into maps only.
+  const auto child = [](const YAML::Node& n, const char* key) {
+    return n.IsDefined() && n.IsMap() ? n[key] : YAML::Node();
+  };
+  const YAML::Node skeleton = child(child(child(given, "perception"), "stereo"), "skeleton");
+  // A run's config.yaml (replayed) has them, equal to the scenario's: only another value fails.
+  const auto differs = [&](const char* key, double used) {
+    return skeleton.IsDefined() && skeleton.IsMap() && skeleton[key] &&
+           skeleton[key].as<double>() != used;
+  };
+  if (differs("hold_time_s", s.obstacle_hold_s))
+    fail(s, "perception.stereo.skeleton.hold_time_s",
+         "set the hold time once, under perception.hold_s");
+  if (differs("obstacle_radius_m", s.obstacle_radius_m))
+    fail(s, "perception.stereo.skeleton.obstacle_radius_m",
+         "set the radius once, under perception.obstacle_radius_m");
+  YAML::Node perception = s.resolved["perception"];  // the scalars as written, not re-printed
+  perception["stereo"]["skeleton"]["hold_time_s"] = YAML::Clone(perception["hold_s"]);
+  perception["stereo"]["skeleton"]["obstacle_radius_m"] =
+      YAML::Clone(perception["obstacle_radius_m"]);
+}
+
 // The controller reads its own schema: hand it the section with `avoidance` restored to the
 // gains it expects.
 void parseControl(const YAML::Node& r, Scenario& s) {
@@ -349,6 +376,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   parseSafety(r["safety"], s);
   parseRender(r["render"], s);
   const YAML::Node& given = doc;  // const: looking a key up adds nothing
+  oneHoldAndRadius(given, s);
   const YAML::Node render = given.IsMap() ? given["render"] : YAML::Node();
   cameraIntrinsics(render.IsDefined() ? render : YAML::Node(), s);
   return s;

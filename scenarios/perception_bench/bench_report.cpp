@@ -207,20 +207,33 @@ void writeSummary(const BenchSetup& b, const BenchResult& r,
       {"frame_dt_s", round9(b.schedule.frame_dt)},
       {"frames_per_approach", scheduledFrames(b.schedule, b.ranges.front(), b.ranges.back())}};
   j["frames"] = r.frames.size();
-  std::vector<double> all;
+  std::vector<double> all, hidden;
   int visible = 0;
   for (const FrameRecord& f : r.frames)
     for (const KeypointSample& s : f.keypoints) {
       visible += s.visible;
       if (s.error3d_m >= 0) all.push_back(s.error3d_m);
+      if (s.hidden_error3d_m >= 0) hidden.push_back(s.hidden_error3d_m);
     }
   const auto st = computeStats(all);
-  j["passed_keypoints"] = {{"visible", visible},
-                           {"passed", st.n},
-                           {"error3d_median_m", round9(st.median)},
-                           {"error3d_p95_m", round9(st.p95)},
-                           {"error3d_p99_m", round9(st.p99)},
-                           {"error3d_max_m", round9(st.max)}};
+  const auto hid = computeStats(hidden);
+  all.insert(all.end(), hidden.begin(), hidden.end());
+  const auto every = computeStats(all);
+  j["passed_keypoints"] = {
+      {"visible", visible},
+      {"passed", st.n},
+      {"error3d_median_m", round9(st.median)},
+      {"error3d_p95_m", round9(st.p95)},
+      {"error3d_p99_m", round9(st.p99)},
+      {"error3d_max_m", round9(st.max)},
+      // Passed on while the truth was not visible (outside the image, hidden): the network's
+      // guesses, and the p99 over everything passed, seen or not.
+      {"hidden_passed", hid.n},
+      {"hidden_error3d_p99_m", round9(hid.p99)},
+      {"hidden_error3d_max_m", round9(hid.max)},
+      {"hidden_ge_0_25_m", static_cast<int>(std::count_if(hidden.begin(), hidden.end(),
+                                                          [](double e) { return e >= 0.25; }))},
+      {"every_passed_error3d_p99_m", round9(every.p99)}};
   nlohmann::ordered_json reasons;
   for (int reason = 0; reason < core::stereo::kNumImplausible; ++reason)
     reasons[std::string(core::stereo::kImplausibleNames[reason])] =

@@ -22,14 +22,15 @@ namespace ppsbed::scenarios::bench {
 
 // One keypoint in one frame. Values that do not exist are −1.
 struct KeypointSample {
-  double range_m = -1.0;       // true distance from the left camera centre
-  bool visible = false;        // the truth is in the left image and not hidden (rendered depth)
-  double error2d_px = -1.0;    // |uv − projection of the truth|, when a 2D keypoint came
-  double error3d_m = -1.0;     // |p passed − truth|, when a 3D keypoint was passed on
-  double depth_error_m = 0.0;  // (p passed − truth) along the left camera's optical axis
-  double to_centre_m = -1.0;   // hands: |p passed − the hand's centre|
-  double to_tip_m = -1.0;      // hands: |p passed − the hand's extremity|
-  int dropped = -1;            // the plausibility stage's reason (Implausible) this frame, or −1
+  double range_m = -1.0;           // true distance from the left camera centre
+  bool visible = false;            // the truth is in the left image and not hidden (rendered depth)
+  double error2d_px = -1.0;        // |uv − projection of the truth|, when a 2D keypoint came
+  double error3d_m = -1.0;         // |p passed − truth|, when a 3D keypoint was passed on
+  double hidden_error3d_m = -1.0;  // the same while the truth is not visible (a guessed part)
+  double depth_error_m = 0.0;      // (p passed − truth) along the left camera's optical axis
+  double to_centre_m = -1.0;       // hands: |p passed − the hand's centre|
+  double to_tip_m = -1.0;          // hands: |p passed − the hand's extremity|
+  int dropped = -1;  // the plausibility stage's reason (Implausible) this frame, or −1
   core::stereo::KeypointStatus status = core::stereo::KeypointStatus::kLost;  // after the filter
 };
 

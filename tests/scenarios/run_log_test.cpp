@@ -116,4 +116,41 @@ TEST(RunLog, AHandNeverPassedOnHasNullStatisticsNotZero) {
   EXPECT_EQ(far.at("frames_in_view").get<int>(), 0);
   EXPECT_TRUE(far.at("dropout_in_view").is_null()) << far.dump();
   EXPECT_EQ(pe.at("all").at("samples").get<int>(), 5);
+  // Nothing passed on for a hidden part: the hidden entry has no statistics either.
+  EXPECT_EQ(pe.at("hidden").at("samples").get<int>(), 0);
+  EXPECT_TRUE(pe.at("hidden").at("p99").is_null()) << pe.at("hidden").dump();
+  EXPECT_EQ(pe.at("passed").at("samples").get<int>(), 5);
+}
+
+// What the network guessed for a hidden part goes into summary.json's `hidden` (per keypoint
+// and pooled, with the count at least 0.25 m off) and `passed` (seen and hidden together);
+// the seen statistics (`all`, the keypoint's median and p99) leave it out.
+TEST(RunLog, HiddenTruthEstimatesAreScoredInTheirOwnEntry) {
+  Periods p;
+  sc::RunLog log(freshDir("hidden"), true, 0.2, 0.02, {core::SkinPart::kLeftHand});
+  core::Skeleton3D truth, estimate;
+  core::Keypoints2D truth2d, estimate2d;
+  const auto hand = static_cast<int>(core::Keypoint::kRightHand);
+  const Eigen::Vector3d eye = Eigen::Vector3d::Zero();
+  truth.points[hand].p_R = Eigen::Vector3d(-0.8, 0.0, 0.0);
+  estimate.points[hand] = {Eigen::Vector3d(-0.8, 0.0, 0.01), true};
+  for (int f = 0; f < 4; ++f) {  // seen 1 cm off, then hidden and guessed 0.5 m off
+    truth.points[hand].valid = f < 2;
+    if (f == 2) estimate.points[hand].p_R.y() += 0.5;
+    log.perceptionErrors().add(estimate, truth, estimate2d, truth2d, &eye, nullptr,
+                               core::stereo::HiddenTruth::kScored);
+  }
+  log.addPlausibility({});
+  log.tick(p.record(0.0, 1.0, 1.0, 0.0));
+  const auto s = log.finish(0.0);
+  const auto& pe = s.at("perception_error_m");
+  EXPECT_NEAR(pe.at("all").at("p99").get<double>(), 0.01, 1e-9);
+  EXPECT_NEAR(pe.at("r_hand").at("p99").get<double>(), 0.01, 1e-9);
+  const auto& hk = pe.at("r_hand").at("hidden");
+  EXPECT_EQ(hk.at("samples").get<int>(), 2);
+  EXPECT_NEAR(hk.at("p99").get<double>(), std::hypot(0.5, 0.01), 1e-9);
+  EXPECT_EQ(hk.at("samples_ge_0_25_m").get<int>(), 2);
+  EXPECT_EQ(pe.at("hidden").at("samples_ge_0_25_m").get<int>(), 2);
+  EXPECT_NEAR(pe.at("passed").at("max").get<double>(), std::hypot(0.5, 0.01), 1e-9);
+  EXPECT_EQ(pe.at("passed").at("samples").get<int>(), 4);
 }

@@ -52,6 +52,22 @@ TEST(ScenarioBadInput, UnknownValenceKeypointAndMissingFiles) {
   EXPECT_THROW(sc::loadScenario("/nonexistent/scenario.yaml"), ConfigError);
 }
 
+// The obstacles' hold time and radius are the scenario's (perception.hold_s,
+// perception.obstacle_radius_m): the stereo skeleton's own keys, which they override, are an
+// error naming the key in use, not a value silently ignored; config.yaml shows what is used.
+TEST(ScenarioBadInput, SkeletonHoldAndRadiusAreSetOnceUnderPerception) {
+  const std::string hold = errorOf("{}\n", {"perception.stereo.skeleton.hold_time_s=0"});
+  EXPECT_NE(hold.find("perception.stereo.skeleton.hold_time_s"), std::string::npos) << hold;
+  EXPECT_NE(hold.find("perception.hold_s"), std::string::npos) << hold;
+  const std::string radius =
+      errorOf("perception: {stereo: {skeleton: {obstacle_radius_m: 0.05}}}\n");
+  EXPECT_NE(radius.find("perception.stereo.skeleton.obstacle_radius_m"), std::string::npos)
+      << radius;
+  EXPECT_NE(radius.find("perception.obstacle_radius_m"), std::string::npos) << radius;
+  const auto s = sc::loadScenario(write("hold.yaml", "perception: {hold_s: 0.1}\n"));
+  EXPECT_EQ(s.resolved["perception"]["stereo"]["skeleton"]["hold_time_s"].as<double>(), 0.1);
+}
+
 TEST(ScenarioBadInput, OverrideOfUnknownKey) {
   const std::string e = errorOf("{}\n", {"control.avoidanse=false"});
   EXPECT_NE(e.find("did you mean 'avoidance'"), std::string::npos);

@@ -1,7 +1,10 @@
 #include "core/perception/stereo/perception_error.hpp"
 
+#include "core/perception/stereo/skeleton_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace ppsbed::core::stereo {
 
@@ -36,10 +39,12 @@ PerceptionErrorLog::PerceptionErrorLog(int expected_frames) {
   }
 }
 
-PerceptionErrorFrame PerceptionErrorLog::add(
-    const Skeleton3D& estimate, const Skeleton3D& truth, const Keypoints2D& estimate2d,
-    const Keypoints2D& truth2d, const Eigen::Vector3d* p_R_camera,
-    const std::array<bool, kNumKeypoints>* wholly_in_view) {
+PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const Skeleton3D& truth,
+                                             const Keypoints2D& estimate2d,
+                                             const Keypoints2D& truth2d,
+                                             const Eigen::Vector3d* p_R_camera,
+                                             const std::array<bool, kNumKeypoints>* wholly_in_view,
+                                             HiddenTruth hidden) {
   PerceptionErrorFrame f;
   f.t = estimate.t;
   ++frames_;
@@ -66,6 +71,16 @@ PerceptionErrorFrame PerceptionErrorLog::add(
         }
         if (in_view) ++bin->est_in_view;
       }
+    } else if (hidden == HiddenTruth::kScored && tr.p_R.allFinite() && es.valid &&
+               es.p_R.allFinite()) {
+      e3d_hidden_[k].push_back((es.p_R - tr.p_R).norm());
+      std::array<Eigen::Vector3d, kNumKeypoints> skeleton;
+      bool whole = true;
+      for (int i = 0; i < kNumKeypoints; ++i) {
+        skeleton[i] = truth.points[i].p_R;
+        whole = whole && skeleton[i].allFinite();
+      }
+      if (whole) hidden_off_skeleton_.push_back(distanceToSkeleton(skeleton, es.p_R));
     }
     const Keypoint2D& t2 = truth2d.points[k];
     const Keypoint2D& e2 = estimate2d.points[k];
@@ -106,10 +121,49 @@ KeypointErrorSummary PerceptionErrorLog::summary(Keypoint key) const {
   return s;
 }
 
-ErrorStats PerceptionErrorLog::pooled3d() const {
+namespace {
+std::vector<double> joined(
+    std::initializer_list<const std::array<std::vector<double>, kNumKeypoints>*> sets) {
   std::vector<double> all;
-  for (const auto& v : e3d_) all.insert(all.end(), v.begin(), v.end());
-  return computeStats(std::move(all));
+  for (const auto* set : sets)
+    for (const auto& v : *set) all.insert(all.end(), v.begin(), v.end());
+  return all;
+}
+}  // namespace
+
+ErrorStats PerceptionErrorLog::pooled3d() const { return computeStats(joined({&e3d_})); }
+
+ErrorStats PerceptionErrorLog::hidden3d(Keypoint k) const {
+  return computeStats(e3d_hidden_[static_cast<int>(k)]);
+}
+
+int PerceptionErrorLog::hiddenAtLeast(Keypoint k, double error_m) const {
+  const auto& v = e3d_hidden_[static_cast<int>(k)];
+  return static_cast<int>(
+      std::count_if(v.begin(), v.end(), [&](double e) { return e >= error_m; }));
+}
+
+int PerceptionErrorLog::hiddenAtLeast(double error_m) const {
+  int n = 0;
+  for (int k = 0; k < kNumKeypoints; ++k) n += hiddenAtLeast(static_cast<Keypoint>(k), error_m);
+  return n;
+}
+
+ErrorStats PerceptionErrorLog::pooledHidden3d() const {
+  return computeStats(joined({&e3d_hidden_}));
+}
+
+ErrorStats PerceptionErrorLog::pooledPassed3d() const {
+  return computeStats(joined({&e3d_, &e3d_hidden_}));
+}
+
+ErrorStats PerceptionErrorLog::hiddenOffSkeleton() const {
+  return computeStats(hidden_off_skeleton_);
+}
+
+int PerceptionErrorLog::hiddenOffSkeletonAtLeast(double distance_m) const {
+  return static_cast<int>(std::count_if(hidden_off_skeleton_.begin(), hidden_off_skeleton_.end(),
+                                        [&](double d) { return d >= distance_m; }));
 }
 
 }  // namespace ppsbed::core::stereo

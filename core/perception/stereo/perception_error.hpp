@@ -52,6 +52,11 @@ struct KeypointErrorSummary {
   std::array<RangeErrorSummary, kNumRangeBins> by_range;  // when add() got the camera
 };
 
+// Whether a true keypoint marked invalid still carries its position: kScored when it is
+// hidden (behind the robot's arm, outside the image) rather than absent, so that an estimate
+// passed on for it is scored too, apart from the seen ones (hidden3d()).
+enum class HiddenTruth { kAbsent, kScored };
+
 class PerceptionErrorLog {
  public:
   // Reserves room for `expected_frames` samples per keypoint.
@@ -60,20 +65,37 @@ class PerceptionErrorLog {
   // exist this frame, e.g. outside the image or occluded, and counts for nothing).
   // With `p_R_camera` (the camera's centre) the samples are also binned by range, and with
   // `wholly_in_view` (per keypoint: all of it inside the image) each bin also counts the
-  // dropout over the frames where that is true.
+  // dropout over the frames where that is true. With HiddenTruth::kScored an estimate of a
+  // keypoint whose truth is hidden is scored against that truth's position in hidden3d()
+  // (the frame's error3d_m stays −1: the per-keypoint statistics are of seen parts).
   PerceptionErrorFrame add(const Skeleton3D& estimate, const Skeleton3D& truth,
                            const Keypoints2D& estimate2d, const Keypoints2D& truth2d,
                            const Eigen::Vector3d* p_R_camera = nullptr,
-                           const std::array<bool, kNumKeypoints>* wholly_in_view = nullptr);
+                           const std::array<bool, kNumKeypoints>* wholly_in_view = nullptr,
+                           HiddenTruth hidden = HiddenTruth::kAbsent);
   int frames() const { return frames_; }
   KeypointErrorSummary summary(Keypoint k) const;
-  // The 3D errors of every keypoint together.
+  // The 3D errors of every keypoint together (truth seen).
   ErrorStats pooled3d() const;
+  // The 3D errors of the estimates passed on while the truth was hidden (kScored): what the
+  // network guessed for a part it could not see, and stereo measured wherever that fell.
+  ErrorStats hidden3d(Keypoint k) const;
+  // How many of them were at least `error_m` off (all keypoints when k is not given).
+  int hiddenAtLeast(double error_m) const;
+  int hiddenAtLeast(Keypoint k, double error_m) const;
+  ErrorStats pooledHidden3d() const;
+  // Every estimate passed on, seen or hidden: the error of all that the PPS gets.
+  ErrorStats pooledPassed3d() const;
+  // For the hidden ones: their distance to the true skeleton (skeleton_distance.hpp), near
+  // for a guess that fell on another part of the person, far for one on the robot or room.
+  ErrorStats hiddenOffSkeleton() const;
+  int hiddenOffSkeletonAtLeast(double distance_m) const;
 
  private:
   int frames_ = 0;
   std::array<int, kNumKeypoints> true3d_{}, est3d_{}, true2d_{}, est2d_{};
-  std::array<std::vector<double>, kNumKeypoints> e3d_, e2d_;
+  std::array<std::vector<double>, kNumKeypoints> e3d_, e2d_, e3d_hidden_;
+  std::vector<double> hidden_off_skeleton_;
   struct RangeBin {
     int true3d = 0, est3d = 0;
     int in_view = 0, est_in_view = 0;

@@ -12,8 +12,13 @@
 //                  can be right, and what SGBM finds instead there lies farther.
 //   self           it lies on the robot's own body (within self_margin_m of its collision
 //                  primitives, self_model.hpp): the robot's arm or hand in front of the
-//                  person, or the network's keypoint put on it. A human part touching the
-//                  robot goes too — by then the PPS has missed it anyway.
+//                  person, or the network's keypoint put on it. The margin (8 cm) covers
+//                  what the primitives leave out (the iCub's wrists and elbows have none)
+//                  and the strip beside a near arm that the right eye cannot see, where SGBM
+//                  gives the arm's disparity to pixels 20–30 px off its outline (2.5–4 cm at
+//                  0.3 m). A human part that near the robot goes too: by then the PPS, whose
+//                  threshold is reached at about 0.3 m, is deep in avoidance, and the filter
+//                  holds the part's last position.
 //   background     its depth is the background's, not the body's: farther along the optical
 //                  axis than the body (the median depth of the head, shoulders and hips
 //                  measured this frame) by more than `background_m`. Nothing of a person
@@ -92,7 +97,7 @@ inline constexpr std::array<std::string_view, kNumImplausible> kImplausibleNames
 struct PlausibilityParams {
   bool enabled = true;
   int image_margin_px = 3;
-  double self_margin_m = 0.04;
+  double self_margin_m = 0.08;
   double background_m = 0.35;
   double occluder_m = 0.25;
   double duplicate_m = 0.06;

@@ -126,3 +126,66 @@ TEST(PerceptionError, DropoutWhollyInView) {
   EXPECT_EQ(plain.summary(Keypoint::kRightHand).by_range[2].frames_in_view, 0);
   EXPECT_EQ(plain.summary(Keypoint::kRightHand).by_range[2].dropout_in_view, 0.0);
 }
+
+// A keypoint passed on while its truth is hidden (behind the robot's arm, outside the image)
+// is scored against that truth only with HiddenTruth::kScored, and apart from the seen ones:
+// a hand seen 2 cm off in two frames, then guessed 0.6 m and 0.1 m off while hidden, and
+// once hidden and not passed on.
+TEST(PerceptionError, HiddenTruthIsScoredApartFromTheSeen) {
+  const Eigen::Vector3d camera(0, 0, 0);
+  ppsbed::core::Skeleton3D est, truth;
+  ppsbed::core::Keypoints2D est2, truth2;
+  const int hand = static_cast<int>(Keypoint::kRightHand);
+  const std::array<bool, 5> seen = {true, true, false, false, false},
+                            passed = {true, true, true, true, false};
+  const std::array<double, 5> off = {0.02, 0.02, 0.6, 0.1, 0.0};
+  st::PerceptionErrorLog log, absent;
+  for (int f = 0; f < 5; ++f) {
+    truth.points[hand] = {Eigen::Vector3d(1.0, 0, 0), seen[f]};
+    est.points[hand] = {Eigen::Vector3d(1.0, off[f], 0), passed[f]};
+    const auto frame =
+        log.add(est, truth, est2, truth2, &camera, nullptr, st::HiddenTruth::kScored);
+    EXPECT_EQ(frame.error3d_m[hand] >= 0.0, seen[f]) << "frame " << f;
+    absent.add(est, truth, est2, truth2, &camera);
+  }
+  const auto s = log.summary(Keypoint::kRightHand);
+  EXPECT_EQ(s.frames_true, 2);  // the seen statistics are unchanged by the hidden frames
+  EXPECT_NEAR(s.error3d_m.max, 0.02, 1e-12);
+  const auto h = log.hidden3d(Keypoint::kRightHand);
+  EXPECT_EQ(h.n, 2);
+  EXPECT_NEAR(h.max, 0.6, 1e-12);
+  EXPECT_NEAR(h.median, 0.35, 1e-12);
+  EXPECT_EQ(log.hiddenAtLeast(Keypoint::kRightHand, 0.25), 1);
+  EXPECT_EQ(log.hiddenAtLeast(0.1), 2);  // at least: 0.1 m counts
+  EXPECT_EQ(log.pooledHidden3d().n, 2);
+  const auto all = log.pooledPassed3d();
+  EXPECT_EQ(all.n, 4);
+  EXPECT_NEAR(all.max, 0.6, 1e-12);
+  EXPECT_NEAR(all.median, 0.06, 1e-12);  // (0.02 + 0.1) / 2
+  EXPECT_EQ(log.pooled3d().n, 2);
+  // Without kScored a hidden truth is absent: nothing is scored for it.
+  EXPECT_EQ(absent.pooledHidden3d().n, 0);
+  EXPECT_EQ(absent.pooledPassed3d().n, 2);
+}
+
+// A hidden hand guessed onto the person's chest is far from its own truth but on the
+// skeleton; one guessed onto the room 0.5 m in front of the person is off it.
+TEST(PerceptionError, HiddenGuessesAreMeasuredAgainstTheWholeSkeleton) {
+  ppsbed::core::Skeleton3D est, truth;
+  ppsbed::core::Keypoints2D est2, truth2;
+  for (int k = 0; k < ppsbed::core::kNumKeypoints; ++k)
+    truth.points[k] = {Eigen::Vector3d(0, 0, 2.0 - 0.1 * k), true};  // a vertical line
+  const int hand = static_cast<int>(Keypoint::kRightHand);
+  truth.points[hand] = {Eigen::Vector3d(0, -0.6, 1.0), false};  // hidden, to the side
+  st::PerceptionErrorLog log;
+  est.points[hand] = {Eigen::Vector3d(0, 0, 1.5), true};  // on the line
+  log.add(est, truth, est2, truth2, nullptr, nullptr, st::HiddenTruth::kScored);
+  est.points[hand] = {Eigen::Vector3d(0.5, 0, 1.5), true};  // 0.5 m in front of it
+  log.add(est, truth, est2, truth2, nullptr, nullptr, st::HiddenTruth::kScored);
+  EXPECT_EQ(log.hiddenAtLeast(0.25), 2);
+  const auto off = log.hiddenOffSkeleton();
+  ASSERT_EQ(off.n, 2);
+  EXPECT_NEAR(off.max, 0.5, 1e-12);
+  EXPECT_LT(off.median, 0.5);
+  EXPECT_EQ(log.hiddenOffSkeletonAtLeast(0.25), 1);
+}
