@@ -260,8 +260,12 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // head is kept at least 0.07 m off.
 // Issue 16's targets for what the PPS gets (perception_error_m, scored against the rig's
 // anatomy): in every scenario the p99 of the passed keypoints whose truth is visible
-// <= 0.25 m (over every passed keypoint, the guessed hidden ones too, it is 0.43-0.78 m: not
-// scored in perception_error_m, results/perception/README.md); the hands' median
+// <= 0.25 m. Over every passed keypoint (`passed`: the guessed hidden ones too) it is
+// 0.39-0.78 m, a finding (results/perception/README.md): the network puts a hand it cannot
+// see on another part of the person. What is asserted of those is that they lie on the
+// person: their distance to the true skeleton (`hidden.off_skeleton_p99`, measured
+// 0.10-0.17 m) <= the same 0.25 m, so the PPS gets no obstacle where there is no one (with
+// the self margin at 0.04 m, circle's had 19 on the robot's arm, 0.38 m off). The hands' median
 // <= 5 cm at >= 0.5 m from the eye with <= 20 % dropout, <= 10 cm at 0.3-0.5 m. The far
 // hands' dropout is asserted over every frame with the hand's centre in view (in
 // hand_vs_head 11 % and 19 %: they hang at the image's bottom edge) and over the frames with
@@ -274,6 +278,8 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // finding.
 void expectPerceptionTargets(const std::string& scenario, const json& pe) {
   EXPECT_LE(pe["all"]["p99"].get<double>(), 0.25) << pe["all"].dump();
+  ASSERT_GT(pe["hidden"]["samples"].get<int>(), 100) << pe["hidden"].dump();
+  EXPECT_LE(pe["hidden"]["off_skeleton_p99"].get<double>(), 0.25) << pe["hidden"].dump();
   const auto bin = [&](const char* hand, const char* range) -> const json& {
     return pe[hand]["by_range"][range];
   };

@@ -182,7 +182,7 @@ perception:
     plausibility:
       enabled: true
       image_margin_px: 3
-      self_margin_m: 0.04
+      self_margin_m: 0.08
       background_m: 0.35
       occluder_m: 0.25
       duplicate_m: 0.06
