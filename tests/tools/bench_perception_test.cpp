@@ -99,6 +99,10 @@ TEST(BenchPerception, BlazePosesPassedKeypointsStayWithinTheBound) {
   const auto summary = nlohmann::json::parse(readFile(a / "summary.json"));
   EXPECT_GT(summary["passed_keypoints"]["passed"].get<int>(), 0);
   EXPECT_LE(summary["passed_keypoints"]["error3d_p99_m"].get<double>(), 0.25);
+  // Over everything passed, the keypoints whose truth is not visible too (measured: 6 of
+  // 169, 6.8 cm at most; the whole benchmark: 495, p99 over all 0.24 m).
+  EXPECT_GT(summary["passed_keypoints"]["hidden_passed"].get<int>(), 0);
+  EXPECT_LE(summary["passed_keypoints"]["every_passed_error3d_p99_m"].get<double>(), 0.25);
   const auto rs = rows(a / "perception_by_range.csv");
   const auto* hand = find(rs, "l_hand_straight", "l_hand", "0", "inf");
   ASSERT_NE(hand, nullptr);
