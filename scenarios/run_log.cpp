@@ -423,6 +423,13 @@ nlohmann::ordered_json statOf(const core::stereo::ErrorStats& e, double value) {
 // the hidden-truth estimates at least this far off are counted.
 constexpr double kFarOff_m = 0.25;
 constexpr const char* kFarOffKey = "samples_ge_0_25_m";
+nlohmann::ordered_json pooledJson(const core::stereo::ErrorStats& e) {
+  return {{"median", statOf(e, e.median)},
+          {"p95", statOf(e, e.p95)},
+          {"p99", statOf(e, e.p99)},
+          {"max", statOf(e, e.max)},
+          {"samples", e.n}};
+}
 nlohmann::ordered_json rateOf(int frames, double rate) {
   return frames > 0 ? nlohmann::ordered_json(round9(rate)) : nlohmann::ordered_json(nullptr);
 }
@@ -468,34 +475,18 @@ nlohmann::ordered_json RunLog::perceptionJson() const {
       }
     }
   }
-  if (camera_perception_) {  // every keypoint passed on, pooled
-    const auto all = perception_errors_.pooled3d();
-    perception["all"] = {{"median", statOf(all, all.median)},
-                         {"p95", statOf(all, all.p95)},
-                         {"p99", statOf(all, all.p99)},
-                         {"max", statOf(all, all.max)},
-                         {"samples", all.n}};
-    // What the network guessed for parts it could not see, and everything together.
-    const auto hid = perception_errors_.pooledHidden3d();
-    perception["hidden"] = {{"median", statOf(hid, hid.median)},
-                            {"p95", statOf(hid, hid.p95)},
-                            {"p99", statOf(hid, hid.p99)},
-                            {"max", statOf(hid, hid.max)},
-                            {"samples", hid.n},
-                            {kFarOffKey, perception_errors_.hiddenAtLeast(kFarOff_m)}};
-    // ... and how far from the person's true skeleton they lay: on the person (another
-    // part, mislabelled: still an obstacle where the person is) or off it (a phantom).
+  if (camera_perception_) {  // every keypoint passed on whose truth is visible, pooled
+    perception["all"] = pooledJson(perception_errors_.pooled3d());
+    // What the network guessed for parts it could not see, and how far from the person's
+    // true skeleton it lay: on the person (another part, mislabelled: still an obstacle where
+    // the person is) or off it. Then everything passed on together.
+    auto& hidden = perception["hidden"] = pooledJson(perception_errors_.pooledHidden3d());
+    hidden[kFarOffKey] = perception_errors_.hiddenAtLeast(kFarOff_m);
     const auto off = perception_errors_.hiddenOffSkeleton();
-    perception["hidden"]["off_skeleton_median"] = statOf(off, off.median);
-    perception["hidden"]["off_skeleton_p99"] = statOf(off, off.p99);
-    perception["hidden"]["off_skeleton_ge_0_25_m"] =
-        perception_errors_.hiddenOffSkeletonAtLeast(kFarOff_m);
-    const auto passed = perception_errors_.pooledPassed3d();
-    perception["passed"] = {{"median", statOf(passed, passed.median)},
-                            {"p95", statOf(passed, passed.p95)},
-                            {"p99", statOf(passed, passed.p99)},
-                            {"max", statOf(passed, passed.max)},
-                            {"samples", passed.n}};
+    hidden["off_skeleton_median"] = statOf(off, off.median);
+    hidden["off_skeleton_p99"] = statOf(off, off.p99);
+    hidden["off_skeleton_ge_0_25_m"] = perception_errors_.hiddenOffSkeletonAtLeast(kFarOff_m);
+    perception["passed"] = pooledJson(perception_errors_.pooledPassed3d());
   }
   return perception;
 }

@@ -21,21 +21,24 @@ TEST(SkeletonDistance, SegmentAndTriangleClosedForms) {
 // A standing person facing +x: a point on the chest's plane is on the skeleton, one 0.1 m
 // in front of the forearm is 0.1 m off it, one in the room 1 m in front of the trunk is 1 m.
 TEST(SkeletonDistance, OnTheTrunkBesideAnArmAndInTheRoom) {
+  // (y, z) of each keypoint in kKeypointNames' order: head, shoulders, elbows, hands, hips,
+  // knees, ankles (left first).
+  const std::array<std::array<double, 2>, ppsbed::core::kNumKeypoints> yz = {{{0, 1.6},
+                                                                              {0.2, 1.4},
+                                                                              {-0.2, 1.4},
+                                                                              {0.25, 1.1},
+                                                                              {-0.25, 1.1},
+                                                                              {0.25, 0.8},
+                                                                              {-0.25, 0.8},
+                                                                              {0.15, 0.9},
+                                                                              {-0.15, 0.9},
+                                                                              {0.15, 0.5},
+                                                                              {-0.15, 0.5},
+                                                                              {0.15, 0.1},
+                                                                              {-0.15, 0.1}}};
   std::array<Eigen::Vector3d, ppsbed::core::kNumKeypoints> k;
-  auto set = [&](Keypoint key, double y, double z) { k[static_cast<int>(key)] = {0, y, z}; };
-  set(Keypoint::kHead, 0, 1.6);
-  set(Keypoint::kLeftShoulder, 0.2, 1.4);
-  set(Keypoint::kRightShoulder, -0.2, 1.4);
-  set(Keypoint::kLeftElbow, 0.25, 1.1);
-  set(Keypoint::kRightElbow, -0.25, 1.1);
-  set(Keypoint::kLeftHand, 0.25, 0.8);
-  set(Keypoint::kRightHand, -0.25, 0.8);
-  set(Keypoint::kLeftHip, 0.15, 0.9);
-  set(Keypoint::kRightHip, -0.15, 0.9);
-  set(Keypoint::kLeftKnee, 0.15, 0.5);
-  set(Keypoint::kRightKnee, -0.15, 0.5);
-  set(Keypoint::kLeftAnkle, 0.15, 0.1);
-  set(Keypoint::kRightAnkle, -0.15, 0.1);
+  for (int i = 0; i < ppsbed::core::kNumKeypoints; ++i) k[i] = {0, yz[i][0], yz[i][1]};
+  ASSERT_EQ(std::string(ppsbed::core::kKeypointNames[5]), "l_hand");
   EXPECT_NEAR(st::distanceToSkeleton(k, {0, 0, 1.2}), 0.0, 1e-12);        // mid-chest
   EXPECT_NEAR(st::distanceToSkeleton(k, {0.1, 0.25, 0.95}), 0.1, 1e-12);  // before the forearm
   EXPECT_NEAR(st::distanceToSkeleton(k, {1.0, 0, 1.2}), 1.0, 1e-12);
