@@ -36,6 +36,15 @@ std::vector<OutcomeColumn> makeColumns() {
   c.push_back({"pfl_max_energy_ratio", T::kReal});
   for (const char* n : {"ee_error_median_m", "real_time_factor"}) c.push_back({n, T::kReal});
   c.push_back({"target_unreachable", T::kInteger});
+  // Camera perception (NULL for the oracle's): what the PPS got, scored against the truth.
+  for (const char* n :
+       {"perception_p99_m", "perception_passed_p99_m", "perception_hidden_off_skeleton_p99_m"})
+    c.push_back({n, T::kReal});
+  c.push_back({"perception_hidden_samples", T::kInteger});
+  for (const char* hand : {"l_hand", "r_hand"}) {
+    c.push_back({std::string("perception_median_m__") + hand, T::kReal});
+    c.push_back({std::string("perception_dropout__") + hand, T::kReal});
+  }
   c.push_back({"run_status", T::kText});
   c.push_back({"episodes", T::kInteger});
   for (const char* n : {"first_onset_time_s", "first_onset_pps_d_m", "first_onset_clearance_m",
@@ -117,6 +126,28 @@ void pflFigures(const json& contacts, std::map<std::string, std::optional<Value>
   }
 }
 
+// summary.json's perception_error_m: the p99 of the keypoints passed with their truth
+// visible (`all`), of everything passed (`passed`), the hidden-truth ones' count and their
+// distance to the true skeleton, and each hand's median and dropout. A null stays NULL.
+void perceptionFigures(const json& pe, std::map<std::string, std::optional<Value>>& v) {
+  const auto put = [&](const std::string& column, const json& entry, const char* key) {
+    if (entry.is_object() && entry.contains(key) && !entry.at(key).is_null())
+      v[column] = Value::real(entry.at(key).get<double>());
+  };
+  const json none;
+  const auto part = [&](const char* key) -> const json& {
+    return pe.contains(key) ? pe.at(key) : none;
+  };
+  put("perception_p99_m", part("all"), "p99");
+  put("perception_passed_p99_m", part("passed"), "p99");
+  put("perception_hidden_off_skeleton_p99_m", part("hidden"), "off_skeleton_p99");
+  put("perception_hidden_samples", part("hidden"), "samples");
+  for (const char* hand : {"l_hand", "r_hand"}) {
+    put(std::string("perception_median_m__") + hand, part(hand), "median");
+    put(std::string("perception_dropout__") + hand, part(hand), "dropout");
+  }
+}
+
 void summaryFigures(const json& j, std::map<std::string, std::optional<Value>>& v) {
   double best = std::numeric_limits<double>::infinity();
   std::string pair;
@@ -145,6 +176,7 @@ void summaryFigures(const json& j, std::map<std::string, std::optional<Value>>& 
         v["iso_time_below_measured_s__" + h] = Value::real(d.get<double>());
     if (iso.contains("pfl_contacts")) pflFigures(iso.at("pfl_contacts"), v);
   }
+  if (j.contains("perception_error_m")) perceptionFigures(j.at("perception_error_m"), v);
   if (j.contains("ee_error_m"))
     v["ee_error_median_m"] = Value::real(j["ee_error_m"].at("median").get<double>());
   if (j.contains("real_time_factor"))

@@ -41,6 +41,16 @@ TEST(Outcome, ReadsEpisodesAndTypedFigures) {
   EXPECT_DOUBLE_EQ(column(o, "pfl_max_energy_j")->number, 0.05);
   EXPECT_DOUBLE_EQ(column(o, "pfl_max_energy_ratio")->number, 2.0);
   EXPECT_DOUBLE_EQ(column(o, "ee_error_median_m")->number, 0.004);
+  // Camera perception: the seen p99, everything passed, the guessed hidden parts.
+  EXPECT_DOUBLE_EQ(column(o, "perception_p99_m")->number, 0.09);
+  EXPECT_DOUBLE_EQ(column(o, "perception_passed_p99_m")->number, 0.6);
+  EXPECT_DOUBLE_EQ(column(o, "perception_hidden_off_skeleton_p99_m")->number, 0.12);
+  EXPECT_EQ(column(o, "perception_hidden_samples")->type, bt::Value::Type::kInteger);
+  EXPECT_DOUBLE_EQ(column(o, "perception_hidden_samples")->number, 50);
+  EXPECT_DOUBLE_EQ(column(o, "perception_median_m__l_hand")->number, 0.031);
+  EXPECT_DOUBLE_EQ(column(o, "perception_dropout__l_hand")->number, 0.125);
+  EXPECT_FALSE(column(o, "perception_median_m__r_hand"));  // never passed on: NULL, not 0
+  EXPECT_DOUBLE_EQ(column(o, "perception_dropout__r_hand")->number, 1.0);
   EXPECT_DOUBLE_EQ(column(o, "real_time_factor")->number, 150.5);
   EXPECT_DOUBLE_EQ(column(o, "target_unreachable")->number, 1);
   EXPECT_EQ(column(o, "run_status")->text, "ok");
@@ -61,7 +71,8 @@ TEST(Outcome, SummaryWithoutEpisodesGivesNulls) {
   EXPECT_FALSE(column(o, "episodes"));
   EXPECT_FALSE(column(o, "first_onset_pps_d_m"));
   EXPECT_FALSE(column(o, "run_status"));
-  EXPECT_FALSE(column(o, "pfl_contacts"));  // an older summary: no PFL figures
+  EXPECT_FALSE(column(o, "pfl_contacts"));      // an older summary: no PFL figures
+  EXPECT_FALSE(column(o, "perception_p99_m"));  // nor perception
   EXPECT_TRUE(o.episodes.empty());
   EXPECT_DOUBLE_EQ(column(o, "target_unreachable")->number, 0);
   EXPECT_DOUBLE_EQ(column(o, "contact_time_s")->number, 0.18);
