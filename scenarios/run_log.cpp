@@ -419,9 +419,8 @@ namespace {
 nlohmann::ordered_json statOf(const core::stereo::ErrorStats& e, double value) {
   return e.n > 0 ? nlohmann::ordered_json(round9(value)) : nlohmann::ordered_json(nullptr);
 }
-// The bound the perception targets put on the p99 of what the PPS gets (scenarios/README.md):
-// the hidden-truth estimates at least this far off are counted.
-constexpr double kFarOff_m = 0.25;
+// The hidden-truth estimates at least kPassedErrorBound_m off are counted (scenarios/README.md).
+constexpr double kFarOff_m = core::stereo::kPassedErrorBound_m;
 constexpr const char* kFarOffKey = "samples_ge_0_25_m";
 nlohmann::ordered_json pooledJson(const core::stereo::ErrorStats& e) {
   return {{"median", statOf(e, e.median)},

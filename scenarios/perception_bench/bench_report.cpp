@@ -231,8 +231,9 @@ void writeSummary(const BenchSetup& b, const BenchResult& r,
       {"hidden_passed", hid.n},
       {"hidden_error3d_p99_m", round9(hid.p99)},
       {"hidden_error3d_max_m", round9(hid.max)},
-      {"hidden_ge_0_25_m", static_cast<int>(std::count_if(hidden.begin(), hidden.end(),
-                                                          [](double e) { return e >= 0.25; }))},
+      {"hidden_ge_0_25_m", static_cast<int>(std::count_if(
+                               hidden.begin(), hidden.end(),
+                               [](double e) { return e >= core::stereo::kPassedErrorBound_m; }))},
       {"every_passed_error3d_p99_m", round9(every.p99)}};
   nlohmann::ordered_json reasons;
   for (int reason = 0; reason < core::stereo::kNumImplausible; ++reason)

@@ -73,14 +73,14 @@ void score(const BenchSetup& b, const FrameTruth& truth, const core::Keypoints2D
     KeypointSample& s = rec.keypoints[k];
     s.range_m = (truth.p_R[k] - b.X_RCl.translation()).norm();
     s.visible = truth.left[k].visible;
+    const core::Keypoint3D& p = passed.points[k];
+    const bool has_p = p.valid && p.p_R.allFinite();
     if (!s.visible) {  // what the PPS got for a part the network could not see
-      const core::Keypoint3D& p = passed.points[k];
-      if (p.valid && p.p_R.allFinite()) s.hidden_error3d_m = (p.p_R - truth.p_R[k]).norm();
+      if (has_p) s.hidden_error3d_m = (p.p_R - truth.p_R[k]).norm();
       continue;
     }
     if (kp2d.points[k].valid) s.error2d_px = (kp2d.points[k].uv_px - truth.left[k].uv_px).norm();
-    const core::Keypoint3D& p = passed.points[k];
-    if (!p.valid || !p.p_R.allFinite()) continue;
+    if (!has_p) continue;
     s.error3d_m = (p.p_R - truth.p_R[k]).norm();
     s.depth_error_m = (b.X_RCl.linear().col(2)).dot(p.p_R - truth.p_R[k]);
     const int side = k == static_cast<int>(core::Keypoint::kLeftHand)    ? 0

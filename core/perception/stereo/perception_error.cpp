@@ -1,10 +1,10 @@
 #include "core/perception/stereo/perception_error.hpp"
 
-#include "core/perception/stereo/skeleton_distance.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+
+#include "core/perception/stereo/skeleton_distance.hpp"
 
 namespace ppsbed::core::stereo {
 
@@ -36,7 +36,9 @@ PerceptionErrorLog::PerceptionErrorLog(int expected_frames) {
   for (int k = 0; k < kNumKeypoints; ++k) {
     e3d_[k].reserve(std::max(expected_frames, 0));
     e2d_[k].reserve(std::max(expected_frames, 0));
+    e3d_hidden_[k].reserve(std::max(expected_frames, 0));
   }
+  hidden_off_skeleton_.reserve(std::max(expected_frames, 0));
 }
 
 PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const Skeleton3D& truth,
@@ -48,6 +50,13 @@ PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const S
   PerceptionErrorFrame f;
   f.t = estimate.t;
   ++frames_;
+  // The true skeleton, every keypoint seen or not, for the hidden ones' distance to it.
+  std::array<Eigen::Vector3d, kNumKeypoints> skeleton;
+  bool whole = hidden == HiddenTruth::kScored;
+  for (int i = 0; whole && i < kNumKeypoints; ++i) {
+    skeleton[i] = truth.points[i].p_R;
+    whole = skeleton[i].allFinite();
+  }
   for (int k = 0; k < kNumKeypoints; ++k) {
     const Keypoint3D& tr = truth.points[k];
     const Keypoint3D& es = estimate.points[k];
@@ -74,12 +83,6 @@ PerceptionErrorFrame PerceptionErrorLog::add(const Skeleton3D& estimate, const S
     } else if (hidden == HiddenTruth::kScored && tr.p_R.allFinite() && es.valid &&
                es.p_R.allFinite()) {
       e3d_hidden_[k].push_back((es.p_R - tr.p_R).norm());
-      std::array<Eigen::Vector3d, kNumKeypoints> skeleton;
-      bool whole = true;
-      for (int i = 0; i < kNumKeypoints; ++i) {
-        skeleton[i] = truth.points[i].p_R;
-        whole = whole && skeleton[i].allFinite();
-      }
       if (whole) hidden_off_skeleton_.push_back(distanceToSkeleton(skeleton, es.p_R));
     }
     const Keypoint2D& t2 = truth2d.points[k];

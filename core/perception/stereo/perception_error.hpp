@@ -52,6 +52,10 @@ struct KeypointErrorSummary {
   std::array<RangeErrorSummary, kNumRangeBins> by_range;  // when add() got the camera
 };
 
+// The bound the perception targets put on the p99 error of what the PPS gets (m): counts of
+// the hidden-truth estimates at least this far off are reported against it.
+inline constexpr double kPassedErrorBound_m = 0.25;
+
 // Whether a true keypoint marked invalid still carries its position: kScored when it is
 // hidden (behind the robot's arm, outside the image) rather than absent, so that an estimate
 // passed on for it is scored too, apart from the seen ones (hidden3d()).

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "core/perception/stereo/skeleton_distance.hpp"
+
 namespace ppsbed::core::stereo {
 namespace {
 
@@ -297,13 +299,6 @@ void PlausibilityGate::checkDuplicates(const Skeleton3D& raw,
     return raw.points[idx(k)].valid && reason[idx(k)] == kNone;
   };
   const auto p = [&](Keypoint k) -> const Eigen::Vector3d& { return raw.points[idx(k)].p_R; };
-  const auto segment = [](const Eigen::Vector3d& x, const Eigen::Vector3d& a,
-                          const Eigen::Vector3d& b) {
-    const Eigen::Vector3d ab = b - a;
-    const double s =
-        ab.squaredNorm() > 0 ? std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-    return (a + s * ab - x).norm();
-  };
   const std::array<std::array<Keypoint, 3>, 2> arms = {
       {{K::kLeftShoulder, K::kLeftElbow, K::kLeftHand},
        {K::kRightShoulder, K::kRightElbow, K::kRightHand}}};
@@ -316,7 +311,7 @@ void PlausibilityGate::checkDuplicates(const Skeleton3D& raw,
       for (int j = 0; j < 3; ++j) {
         if (!present(other[j])) continue;
         const double d = j < 2 && present(other[j + 1])
-                             ? segment(p(k), p(other[j]), p(other[j + 1]))
+                             ? distanceToSegment(p(k), p(other[j]), p(other[j + 1]))
                              : (p(k) - p(other[j])).norm();
         if (d <= params_.duplicate_m) found[idx(k)] = static_cast<int>(Implausible::kDuplicate);
       }
