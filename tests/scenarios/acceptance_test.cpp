@@ -319,6 +319,34 @@ TEST_P(AcceptanceBlazePose, AvoidanceKeepsTheHumanOffWithTheRealPerception) {
 INSTANTIATE_TEST_SUITE_P(PaperScenarios, AcceptanceBlazePose,
                          testing::Values("static_reach", "hand_vs_head", "circle"));
 
+// A campaign approach (results/campaigns/circle_blazepose, sample 2) in which the robot's
+// own arm comes in front of both eyes at 5.7 s: the detector re-found a "person" in the
+// room's wallpaper 3.4 m away, every part consistent with the others, and the PPS got it
+// 2.7-3.0 m off (visible-truth p99 2.74 m) until the plausibility stage bounded the body by
+// where it was last accepted (`body_jump`, ISO 13855's 1.6 m/s walking speed). Asserted:
+// the check fires, no keypoint passed with its truth visible is a metre off (the issue's
+// "never a metres-scale error"; measured 0.48 m at most), and the hidden ones lie on the
+// person (off_skeleton_p99 <= 0.25 m; measured 0.11 m). Its visible-truth p99, 0.30 m, is
+// over 0.25 m: the campaigns' finding (results/campaigns/README.md), not asserted.
+TEST(AcceptanceBlazePoseCampaign, APersonInTheWallpaperIsNotPassedOn) {
+  const auto s = run("circle",
+                     {"duration_s=7", "human.keyframes=[]", "human.position=[-0.6, -0.15, 0]",
+                      "perception.keypoints=blazepose", "control.avoidance=true",
+                      "human.targets=[{part: l_hand, frame: l_palm, t_arrive: 4.65283, hold: "
+                      "0.976955, speed: 0.171613, approach: {azimuth_deg: -3.45799, "
+                      "elevation_deg: 10.3391, start_distance: 0.358776, overshoot: 0.0176656, "
+                      "aim: [0, 0, 0]}}]",
+                      "seed=442666758"},
+                     "wallpaper");
+  const json& pe = s["perception_error_m"];
+  int jumps = 0;
+  for (const auto& [name, k] : pe.items())
+    if (k.contains("dropped")) jumps += k["dropped"]["body_jump"].get<int>();
+  EXPECT_GE(jumps, 10);
+  EXPECT_LT(pe["all"]["max"].get<double>(), 1.0) << pe["all"].dump();
+  EXPECT_LE(pe["hidden"]["off_skeleton_p99"].get<double>(), 0.25) << pe["hidden"].dump();
+}
+
 // Each camera frame's perception and each control period's bookkeeping run on worker threads
 // while the simulation goes on (`parallel`, the default); the outputs must be the bytes of a
 // serial run.

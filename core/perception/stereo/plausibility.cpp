@@ -117,6 +117,10 @@ void checkPlausibilityParams(const PlausibilityParams& p) {
     msg << "reacquire_frames must be ≥ 1, got " << p.reacquire_frames;
   else if (!(p.confirm_confidence >= 0.0 && p.confirm_confidence <= 1.0))
     msg << "confirm_confidence must be in [0, 1], got " << p.confirm_confidence;
+  else if (!(p.body_speed_mps > 0.0))
+    msg << "body_speed_mps must be > 0, got " << p.body_speed_mps;
+  else if (!(p.body_margin_m >= 0.0))
+    msg << "body_margin_m must be ≥ 0, got " << p.body_margin_m;
   if (!msg.str().empty()) throw StereoInputError("stereo: plausibility " + msg.str());
 }
 
@@ -143,6 +147,7 @@ PlausibilityGate::PlausibilityGate(const PlausibilityParams& params) : params_(p
 
 void PlausibilityGate::reset() {
   started_ = false;
+  has_body_ = false;
   limbs_ = {};
   tracks_ = {};
 }
@@ -399,6 +404,25 @@ void PlausibilityGate::learn(const Skeleton3D& accepted) {
   }
 }
 
+// The whole body where the person cannot have got to since it was last accepted: with the
+// robot's own arm in front of both eyes, the detector finds a "person" in the room's
+// wallpaper, 3 m away, whose parts agree with each other and so pass every check relative
+// to the body.
+void PlausibilityGate::checkBodyJump(const Skeleton3D& raw,
+                                     const std::array<double, kNumKeypoints>& z,
+                                     std::array<int, kNumKeypoints>& reason) const {
+  if (!has_body_) return;
+  const double reach = params_.body_speed_mps * (raw.t - body_t_) + params_.body_margin_m;
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    if (!raw.points[k].valid || reason[k] != kNone) continue;
+    // A trunk point is where the body is; a limb reaches out in front of it, never behind
+    // it by more than the background check's margin.
+    const bool off = isTrunk(k) ? std::abs(z[k] - body_z_) > reach
+                                : z[k] > body_z_ + reach + params_.background_m;
+    if (off) reason[k] = static_cast<int>(Implausible::kBodyJump);
+  }
+}
+
 // Depth against the body's (plausibility.hpp: background, occluded).
 void PlausibilityGate::checkDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
                                   std::array<int, kNumKeypoints>& reason) const {
@@ -457,6 +481,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
       reason[k] = static_cast<int>(Implausible::kSelf);
   }
   checkDepth(raw, z, reason);
+  checkBodyJump(raw, z, reason);
   std::array<bool, kNumKeypoints> anchored{}, weak;
   checkTrunk(raw, reason, anchored);
   std::array<double, kNumKeypoints> hold;
@@ -480,6 +505,11 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
     }
     Track& tr = tracks_[k];
     tr = {true, raw.points[k].p_R, raw.t, 0};
+  }
+  if (const double body_z = bodyDepth(raw, z, reason); std::isfinite(body_z)) {
+    has_body_ = true;
+    body_z_ = body_z;
+    body_t_ = raw.t;
   }
   learn(raw);
 }

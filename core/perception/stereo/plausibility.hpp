@@ -25,6 +25,14 @@
 //                  facing the robot is that far behind its own trunk; the room is.
 //   occluded       a shoulder or hip nearer than the body's depth by more than `occluder_m`:
 //                  an arm or hand in front of it gave it its depth.
+//   body_jump      it lies where the person cannot have got to since the body was last
+//                  accepted (the accepted trunk points' median depth z_b, at time t_b): a
+//                  trunk point whose depth differs from z_b by more than
+//                  body_speed_mps · (t − t_b) + body_margin_m, a limb farther behind z_b
+//                  than that plus background_m. The checks above are relative to this
+//                  frame's body; with the robot's arm in front of both eyes the detector
+//                  finds a "person" in the room's wallpaper, 3 m away, whose parts agree
+//                  with each other and pass them all. 1.6 m/s is ISO 13855's walking speed.
 //   limb_length    a limb to an already accepted neighbour is not this person's: its length
 //                  differs from the learned one by more than max(limb_tolerance_m,
 //                  limb_tolerance · length) (trunk limbs: trunk_tolerance[_m]) plus twice
@@ -87,12 +95,13 @@ enum class Implausible : int {
   kLimbLength,
   kDuplicate,
   kSpeed,
-  kUnconfirmed
+  kUnconfirmed,
+  kBodyJump
 };
-inline constexpr int kNumImplausible = 8;
+inline constexpr int kNumImplausible = 9;
 inline constexpr std::array<std::string_view, kNumImplausible> kImplausibleNames = {
-    "outside_image", "self",      "background", "occluded",
-    "limb_length",   "duplicate", "speed",      "unconfirmed"};
+    "outside_image", "self",  "background",  "occluded", "limb_length",
+    "duplicate",     "speed", "unconfirmed", "body_jump"};
 
 struct PlausibilityParams {
   bool enabled = true;
@@ -114,6 +123,9 @@ struct PlausibilityParams {
   int reacquire_frames = 4;
   // Below this 2D confidence a keypoint needs an accepted neighbour (unconfirmed).
   double confirm_confidence = 0.5;
+  // How fast a whole person can move (body_jump): ISO 13855's walking speed, 1.6 m/s.
+  double body_speed_mps = 1.6;
+  double body_margin_m = 0.3;  // the trunk points' own spread in depth (a leaning head)
 };
 
 // Throws StereoInputError naming the field if a parameter is out of range.
@@ -192,6 +204,8 @@ class PlausibilityGate {
   double moved(const Skeleton3D& raw, int k) const;
   void checkDepth(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
                   std::array<int, kNumKeypoints>& reason) const;
+  void checkBodyJump(const Skeleton3D& raw, const std::array<double, kNumKeypoints>& z,
+                     std::array<int, kNumKeypoints>& reason) const;
   void checkTrunk(Skeleton3D& raw, std::array<int, kNumKeypoints>& reason,
                   std::array<bool, kNumKeypoints>& anchored) const;
   // weak: held by no parent; hold: the parent limb's deviation (|L − learned| / tolerance),
@@ -216,6 +230,9 @@ class PlausibilityGate {
   double last_t_ = 0.0;
   std::array<LimbState, kNumLimbs> limbs_{};
   std::array<Track, kNumKeypoints> tracks_{};
+  // Where the body was last accepted: its depth (the accepted trunk points' median) and when.
+  bool has_body_ = false;
+  double body_z_ = 0.0, body_t_ = 0.0;
 };
 
 }  // namespace ppsbed::core::stereo

@@ -169,7 +169,14 @@ cfg::NodePtr plausibilitySchema() {
        {"confirm_confidence",
         cfg::Double(g.confirm_confidence,
                     "below this 2D confidence a keypoint needs an accepted neighbour holding it",
-                    0.0, 1.0)}},
+                    0.0, 1.0)},
+       {"body_speed_mps",
+        cfg::Double(g.body_speed_mps,
+                    "the whole body (its trunk's depth) moves no faster than this (m/s)", 0.01,
+                    20.0)},
+       {"body_margin_m",
+        cfg::Double(g.body_margin_m, "... plus this spread of the trunk points' depth (m)", 0.0,
+                    5.0)}},
       "the plausibility stage: drops measured keypoints inconsistent with the body");
 }
 
@@ -230,6 +237,8 @@ PlausibilityParams plausibilityFromNode(const YAML::Node& g) {
   p.reacquire_s = g["reacquire_s"].as<double>();
   p.reacquire_frames = g["reacquire_frames"].as<int>();
   p.confirm_confidence = g["confirm_confidence"].as<double>();
+  p.body_speed_mps = g["body_speed_mps"].as<double>();
+  p.body_margin_m = g["body_margin_m"].as<double>();
   return p;
 }
 

@@ -43,6 +43,8 @@ TEST(PlausibilityBadInput, ParametersOutOfRangeNameTheField) {
             std::string::npos);
   EXPECT_NE(err([](auto& p) { p.confirm_confidence = 1.5; }).find("confirm_confidence"),
             std::string::npos);
+  EXPECT_NE(err([](auto& p) { p.body_speed_mps = 0.0; }).find("body_speed_mps"), std::string::npos);
+  EXPECT_NE(err([](auto& p) { p.body_margin_m = -0.1; }).find("body_margin_m"), std::string::npos);
   EXPECT_EQ(err([](auto&) {}), "");
 }
 
@@ -62,4 +64,6 @@ TEST(PlausibilityBadInput, ConfigErrorsNameFileAndKey) {
   EXPECT_NE(m.find("plausibility.learn_samples"), std::string::npos) << m;
   m = err("plausibility: {confirm_confidence: -0.1}");
   EXPECT_NE(m.find("plausibility.confirm_confidence"), std::string::npos) << m;
+  m = err("plausibility: {body_speed_mps: 0}");
+  EXPECT_NE(m.find("plausibility.body_speed_mps"), std::string::npos) << m;
 }

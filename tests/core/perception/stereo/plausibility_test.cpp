@@ -540,3 +540,51 @@ TEST(Plausibility, AnUnsureHandItsElbowDoesNotHoldIsUnconfirmedEvenOnItsOwnTrack
   EXPECT_TRUE(hand(0.2, true));
   EXPECT_EQ(counts.total(), 1);
 }
+
+// With the robot's arm in front of both eyes the detector finds a "person" in the room's
+// wallpaper: a whole skeleton of plausible size 3.4 m away, whose parts agree with each other.
+// Where the person was last accepted (1.5 m) bounds where the body can be:
+// |Δz| ≤ body_speed_mps · Δt + body_margin_m (a limb: no farther behind than background_m
+// more). 0.6 s later the speed references have expired (reacquire_s 0.5 s), the bound is
+// 1.6 · 0.6 + 0.3 = 1.26 m < 1.9 m: every part goes as body_jump. 1.2 s later (2.22 m) the
+// person may have walked there, and passes.
+TEST(Plausibility, AWholeBodyWhereThePersonCannotHaveGotToIsDropped) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  const double time = learn(gate, rig, params.learn_samples, counts);
+  ASSERT_EQ(counts.total(), 0);
+  const double last = time - kDt;  // the last frame accepted
+  const auto far = personInCamera(3.4);
+  const double dz = 3.4 - 1.5;
+  const double gap = 0.6;
+  ASSERT_GT(gap, params.reacquire_s);
+  ASSERT_GT(dz, params.body_speed_mps * gap + params.body_margin_m);
+  Frame f = frameOf(rig, far, last + gap);
+  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+  const int jump = static_cast<int>(st::Implausible::kBodyJump);
+  for (int k = 0; k < I(Keypoint::kLeftKnee); ++k) {
+    EXPECT_FALSE(f.raw.points[k].valid) << k;
+    EXPECT_EQ(counts.dropped[jump][k], 1) << k;
+  }
+  EXPECT_EQ(counts.total(), counts.of(st::Implausible::kBodyJump));
+
+  // Its arms alone (no trunk point measured): still farther than the body can be.
+  Frame arms = frameOf(rig, far, last + gap + kDt);
+  for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder, Keypoint::kRightShoulder,
+                     Keypoint::kLeftHip, Keypoint::kRightHip})
+    arms.raw.points[I(k)].valid = false;
+  gate.apply(arms.kp, rig.rect, rig.disparity, arms.raw, counts);
+  for (Keypoint k : {Keypoint::kLeftHand, Keypoint::kRightHand, Keypoint::kLeftElbow})
+    EXPECT_FALSE(arms.raw.points[I(k)].valid) << I(k);
+
+  const double later = 1.2;
+  ASSERT_LT(dz, params.body_speed_mps * later + params.body_margin_m);
+  st::PlausibilityCounts after;
+  Frame g = frameOf(rig, far, last + later);
+  gate.apply(g.kp, rig.rect, rig.disparity, g.raw, after);
+  EXPECT_EQ(after.of(st::Implausible::kBodyJump), 0);
+  EXPECT_TRUE(g.raw.points[I(Keypoint::kLeftShoulder)].valid);
+  EXPECT_TRUE(g.raw.points[I(Keypoint::kHead)].valid);
+}
