@@ -415,10 +415,12 @@ void PlausibilityGate::checkBodyJump(const Skeleton3D& raw,
   const double reach = params_.body_speed_mps * (raw.t - body_t_) + params_.body_margin_m;
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid || reason[k] != kNone) continue;
-    // A trunk point is where the body is; a limb reaches out in front of it, never behind
-    // it by more than the background check's margin.
-    const bool off = isTrunk(k) ? std::abs(z[k] - body_z_) > reach
-                                : z[k] > body_z_ + reach + params_.background_m;
+    // Only farther: a body that comes nearer than it can is let through to the other checks
+    // (dropping a person near the robot is the unsafe mistake; and a wrong reference, once
+    // taken, must not hold the true person off). A trunk point is where the body is; a limb
+    // reaches out in front of it, never behind it by more than the background check's margin.
+    const double behind = z[k] - body_z_;
+    const bool off = isTrunk(k) ? behind > reach : behind > reach + params_.background_m;
     if (off) reason[k] = static_cast<int>(Implausible::kBodyJump);
   }
 }

@@ -251,6 +251,9 @@ TEST(Plausibility, LimbsAreLearnedOnlyWhereTheLeftAndRightTwinsAgree) {
 TEST(Plausibility, AJumpFasterThanAHumanIsDroppedUntilTheTrackIsReacquired) {
   Rig rig;
   st::PlausibilityParams params;
+  // The speed check alone: a whole body farther than it can have got is body_jump first
+  // (ABodyFartherThanItCanHaveGotIsHeldOffUntilItCouldHave).
+  params.body_speed_mps = 1000.0;
   st::PlausibilityGate gate(params);
   st::PlausibilityCounts counts;
   double time = learn(gate, rig, 3, counts);
@@ -587,4 +590,34 @@ TEST(Plausibility, AWholeBodyWhereThePersonCannotHaveGotToIsDropped) {
   EXPECT_EQ(after.of(st::Implausible::kBodyJump), 0);
   EXPECT_TRUE(g.raw.points[I(Keypoint::kLeftShoulder)].valid);
   EXPECT_TRUE(g.raw.points[I(Keypoint::kHead)].valid);
+}
+
+// The whole body 0.6 m farther in one frame (the head, 5 cm in front, 0.55 m behind where
+// the body was): its trunk points are body_jump while body_speed_mps · Δt + body_margin_m
+// stays under 0.55 m (1.6 · 4/30 + 0.3 = 0.513 m), and every keypoint is dropped; 0.25 s
+// later (1.6 · 0.25 + 0.3 = 0.70 m; the speed bound 2.5 · 0.25 + 0.06 = 0.685 m) all pass.
+TEST(Plausibility, ABodyFartherThanItCanHaveGotIsHeldOffUntilItCouldHave) {
+  Rig rig;
+  st::PlausibilityParams params;
+  st::PlausibilityGate gate(params);
+  st::PlausibilityCounts counts;
+  const double last = learn(gate, rig, 3, counts) - kDt;
+  auto p = personInCamera();
+  for (auto& q : p) q.z() += 0.6;
+  const int jump = static_cast<int>(st::Implausible::kBodyJump);
+  for (int i = 1; i <= 4; ++i) {
+    st::PlausibilityCounts frame;
+    Frame f = frameOf(rig, p, last + i * kDt);
+    gate.apply(f.kp, rig.rect, rig.disparity, f.raw, frame);
+    for (Keypoint k : {Keypoint::kHead, Keypoint::kLeftShoulder, Keypoint::kRightShoulder,
+                       Keypoint::kLeftHip, Keypoint::kRightHip})
+      EXPECT_EQ(frame.dropped[jump][I(k)], 1) << i << " " << I(k);
+    EXPECT_EQ(frame.of(st::Implausible::kBodyJump), 5) << i;
+    EXPECT_EQ(frame.total(), 9) << i;  // the arms: speed
+  }
+  st::PlausibilityCounts after;
+  Frame f = frameOf(rig, p, last + 0.25);
+  gate.apply(f.kp, rig.rect, rig.disparity, f.raw, after);
+  EXPECT_EQ(after.total(), 0);
+  EXPECT_EQ(onlyDropped(f.raw), -1);
 }
