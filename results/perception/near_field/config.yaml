@@ -198,6 +198,8 @@ perception:
       reacquire_s: 0.5
       reacquire_frames: 4
       confirm_confidence: 0.5
+      body_speed_mps: 1.6
+      body_margin_m: 0.3
 render:
   width: 320
   height: 240
