@@ -29,12 +29,13 @@
 //                  accepted (the accepted trunk points' median depth z_b, at time t_b): a
 //                  trunk point farther than z_b by more than
 //                  body_speed_mps · (t − t_b) + body_margin_m, a limb farther behind z_b
-//                  than that plus background_m. Farther only: a body nearer than it can be
-//                  goes on to the other checks (dropping a person near the robot is the
-//                  unsafe mistake, and a wrong reference must not hold the person off). The checks above are relative to this
+//                  than that plus background_m. The checks above are relative to this
 //                  frame's body; with the robot's arm in front of both eyes the detector
 //                  finds a "person" in the room's wallpaper, 3 m away, whose parts agree
 //                  with each other and pass them all. 1.6 m/s is ISO 13855's walking speed.
+//                  Farther only: a body nearer than it can be goes on to the other checks
+//                  (dropping a person near the robot is the unsafe mistake, and a wrong
+//                  reference must not hold the person off).
 //   limb_length    a limb to an already accepted neighbour is not this person's: its length
 //                  differs from the learned one by more than max(limb_tolerance_m,
 //                  limb_tolerance · length) (trunk limbs: trunk_tolerance[_m]) plus twice
