@@ -420,7 +420,6 @@ nlohmann::ordered_json statOf(const core::stereo::ErrorStats& e, double value) {
   return e.n > 0 ? nlohmann::ordered_json(round9(value)) : nlohmann::ordered_json(nullptr);
 }
 // The hidden-truth estimates at least kPassedErrorBound_m off are counted (scenarios/README.md).
-constexpr double kFarOff_m = core::stereo::kPassedErrorBound_m;
 constexpr const char* kFarOffKey = "samples_ge_0_25_m";
 nlohmann::ordered_json pooledJson(const core::stereo::ErrorStats& e) {
   return {{"median", statOf(e, e.median)},
@@ -452,7 +451,8 @@ nlohmann::ordered_json RunLog::perceptionJson() const {
         {"median", statOf(h, h.median)},
         {"p99", statOf(h, h.p99)},
         {"samples", h.n},
-        {kFarOffKey, perception_errors_.hiddenAtLeast(static_cast<Keypoint>(k), kFarOff_m)}};
+        {kFarOffKey, perception_errors_.hiddenAtLeast(static_cast<Keypoint>(k),
+                                                      core::stereo::kPassedErrorBound_m)}};
     for (int r = 0; r < core::stereo::kNumImplausible; ++r)
       entry["dropped"][std::string(core::stereo::kImplausibleNames[r])] =
           plausibility_.dropped[r][k];
@@ -480,11 +480,12 @@ nlohmann::ordered_json RunLog::perceptionJson() const {
     // true skeleton it lay: on the person (another part, mislabelled: still an obstacle where
     // the person is) or off it. Then everything passed on together.
     auto& hidden = perception["hidden"] = pooledJson(perception_errors_.pooledHidden3d());
-    hidden[kFarOffKey] = perception_errors_.hiddenAtLeast(kFarOff_m);
+    hidden[kFarOffKey] = perception_errors_.hiddenAtLeast(core::stereo::kPassedErrorBound_m);
     const auto off = perception_errors_.hiddenOffSkeleton();
     hidden["off_skeleton_median"] = statOf(off, off.median);
     hidden["off_skeleton_p99"] = statOf(off, off.p99);
-    hidden["off_skeleton_ge_0_25_m"] = perception_errors_.hiddenOffSkeletonAtLeast(kFarOff_m);
+    hidden["off_skeleton_ge_0_25_m"] =
+        perception_errors_.hiddenOffSkeletonAtLeast(core::stereo::kPassedErrorBound_m);
     perception["passed"] = pooledJson(perception_errors_.pooledPassed3d());
   }
   return perception;
