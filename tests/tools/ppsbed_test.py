@@ -70,6 +70,54 @@ sample:
             self.assertAlmostEqual(a, lo, places=4)
             self.assertAlmostEqual(b, hi, places=4)
 
+    def test_perception_failures_name_each_cause(self):
+        # A perception.csv written by hand: each keypoint's error set by construction.
+        folder = os.path.join(self.tmp.name, "camera_run")
+        os.makedirs(folder, exist_ok=True)
+        for name, text in (("config.yaml", "name: x\n"), ("summary.json", "{}")):
+            with open(os.path.join(folder, name), "w") as f:
+                f.write(text)
+        head = ("t,keypoint,visible,in_view,range_m,true_x,true_y,true_z,true_u,true_v,conf,u,v,"
+                "samples,meas_x,meas_y,meas_z,meas_range_m,decision,status,out_x,out_y,out_z,"
+                "error_m,self_m")
+
+        def row(t, kp, vis, rng, du, mrng, status, off):
+            # truth at (1, 0, 0), pixel (100, 100); the output `off` m away along y.
+            out = (1.0, off, 0.0) if status in ("measured", "held") else ("", "", "")
+            return ",".join(str(x) for x in (
+                t, kp, vis, 1, rng, 1.0, 0.0, 0.0, 100.0, 100.0, 0.9, 100.0 + du, 100.0, 16,
+                "", "", "", mrng, "passed", status, *out, "", 1.0))
+
+        rows = [row(0.0, "l_hand", 1, 0.8, 40.0, 0.8, "measured", 0.3),   # 40 px off
+                row(0.033, "l_hand", 1, 0.8, 2.0, "", "held", 0.3),       # holds the above
+                row(0.0, "r_hand", 0, 0.8, 5.0, 0.5, "measured", 0.3),    # depth 0.3 m nearer
+                row(0.0, "l_elbow", 1, 0.8, 5.0, 1.1, "measured", 0.3),   # 0.3 m farther
+                row(0.0, "r_elbow", 1, 0.8, 5.0, 0.81, "measured", 0.26),  # neither
+                row(0.0, "head", 1, 0.8, 40.0, 0.5, "measured", 0.2),     # under the bound
+                row(0.0, "l_knee", 1, 0.8, 40.0, 0.5, "lost", 0.0)]       # not passed on
+        with open(os.path.join(folder, "perception.csv"), "w") as f:
+            f.write(head + "\n" + "\n".join(rows) + "\n")
+        bad = ppsbed.perception_failures(folder)
+        got = {(r.t, r.keypoint): r for r in bad.itertuples()}
+        self.assertEqual(sorted(got), [(0.0, "l_elbow"), (0.0, "l_hand"), (0.0, "r_elbow"),
+                                       (0.0, "r_hand"), (0.033, "l_hand")])
+        self.assertEqual(got[(0.0, "l_hand")].cause, "network_2d")
+        held = got[(0.033, "l_hand")]
+        self.assertTrue(held.held)
+        self.assertEqual(held.cause, "network_2d")  # the held measurement's, not this frame's 2 px
+        self.assertAlmostEqual(held.error_2d_px, 40.0)
+        self.assertEqual(got[(0.0, "r_hand")].cause, "depth_nearer")
+        self.assertFalse(got[(0.0, "r_hand")].visible)
+        self.assertAlmostEqual(got[(0.0, "r_hand")].range_error_m, -0.3)
+        self.assertEqual(got[(0.0, "l_elbow")].cause, "depth_farther")
+        self.assertEqual(got[(0.0, "r_elbow")].cause, "other")
+        self.assertAlmostEqual(got[(0.0, "r_elbow")].error_m, 0.26)
+        # An oracle run has no perception.csv: no rows, the same columns.
+        oracle = ppsbed.load_catalog(self.out).out_dir.iloc[0]
+        none = ppsbed.perception_failures(oracle)
+        self.assertTrue(none.empty)
+        self.assertEqual(list(none.columns), list(bad.columns))
+
     def test_bad_folders_say_what_they_are_not(self):
         with self.assertRaisesRegex(ValueError, "not a run folder"):
             ppsbed.load_run(self.tmp.name)
