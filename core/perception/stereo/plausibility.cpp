@@ -117,6 +117,8 @@ void checkPlausibilityParams(const PlausibilityParams& p) {
     msg << "reacquire_frames must be ≥ 1, got " << p.reacquire_frames;
   else if (!(p.confirm_confidence >= 0.0 && p.confirm_confidence <= 1.0))
     msg << "confirm_confidence must be in [0, 1], got " << p.confirm_confidence;
+  else if (!(p.new_track_near_m >= 0.0))
+    msg << "new_track_near_m must be ≥ 0, got " << p.new_track_near_m;
   else if (!(p.body_speed_mps > 0.0))
     msg << "body_speed_mps must be > 0, got " << p.body_speed_mps;
   else if (!(p.body_margin_m >= 0.0))
@@ -150,6 +152,8 @@ void PlausibilityGate::reset() {
   has_body_ = false;
   limbs_ = {};
   tracks_ = {};
+  candidates_ = {};
+  frame_ = 0;
 }
 
 double PlausibilityGate::learnedLength(Limb limb) const {
@@ -367,6 +371,32 @@ void PlausibilityGate::checkConfirmed(const Keypoints2D& keypoints, const Skelet
   }
 }
 
+// One measurement of a part nothing anchors and no track follows is one guess; a second in
+// the next frame within reach of it is a part (two-of-two track initiation).
+void PlausibilityGate::checkNewTrack(const Skeleton3D& raw,
+                                     const std::array<bool, kNumKeypoints>& anchored,
+                                     const SelfModel* self,
+                                     std::array<int, kNumKeypoints>& reason) {
+  if (!params_.new_track_confirm) return;
+  for (int k = 0; k < kNumKeypoints; ++k) {
+    Candidate& c = candidates_[k];
+    if (!raw.points[k].valid || reason[k] != kNone || anchored[k] || tracks_[k].has_ref) {
+      c.valid = false;
+      continue;
+    }
+    const Eigen::Vector3d& p = raw.points[k].p_R;
+    if (self && self->distance(p) <= params_.new_track_near_m) continue;
+    const double dt = raw.t - c.t;
+    if (c.valid && c.frame == frame_ - 1 &&
+        (p - c.p_R).norm() <= params_.max_speed_mps * dt + params_.speed_margin_m) {
+      c.valid = false;
+      continue;
+    }
+    c = {true, p, raw.t, frame_};
+    reason[k] = static_cast<int>(Implausible::kNewTrack);
+  }
+}
+
 // A limb is learned from frames where its left and right twins agree (a body is nearly
 // symmetric; one side hidden behind or taking its depth from something else does not
 // agree) — or alone where its twin is not seen at all (an arm behind the robot's) —, the
@@ -453,6 +483,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   if (started_ && raw.t < last_t_) reset();
   started_ = true;
   last_t_ = raw.t;
+  ++frame_;
   if (!params_.enabled || !rectifier.valid()) return;
   std::array<int, kNumKeypoints> reason;
   reason.fill(kNone);
@@ -493,6 +524,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
     if (!isTrunk(k)) anchored[k] = raw.points[k].valid && reason[k] == kNone && !weak[k];
   checkSpeed(raw, anchored, reason);
   checkConfirmed(keypoints, raw, anchored, reason);
+  checkNewTrack(raw, anchored, self, reason);
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid) continue;
     if (reason[k] != kNone) {

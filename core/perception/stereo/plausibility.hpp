@@ -70,7 +70,14 @@
 //                  limb — a hand hanging below the image put on the person's chest — goes;
 //                  a weakly seen hand at its elbow's forearm length stays. Its own track
 //                  does not vouch for it: the guesses follow where the hand was last seen.
-//                  (Checked last.)
+//   new_track      nothing anchors it and it has no track (no accepted position within
+//                  reacquire_s): it starts a track only when the next frame measures it again
+//                  within reach (max_speed · Δt + speed_margin_m). With the hand below the
+//                  image the network puts it in the room at the image's border, where one
+//                  measurement, held for hold_time_s, passes every check; its guesses jump
+//                  from frame to frame. A part within `new_track_near_m` of the robot's body
+//                  (the PPS's reach) starts at once: delaying a hand there is the unsafe
+//                  mistake. (Checked last; `new_track_confirm` off: never.)
 // Limb lengths of this person are learned online from the accepted measurements whose
 // length lies in the anthropometric range of that limb (kLimbPriors) and agrees with its
 // left/right twin within `symmetry` (the widths: when the two trunk sides agree): the median
@@ -99,12 +106,13 @@ enum class Implausible : int {
   kDuplicate,
   kSpeed,
   kUnconfirmed,
-  kBodyJump
+  kBodyJump,
+  kNewTrack
 };
-inline constexpr int kNumImplausible = 9;
+inline constexpr int kNumImplausible = 10;
 inline constexpr std::array<std::string_view, kNumImplausible> kImplausibleNames = {
-    "outside_image", "self",  "background",  "occluded", "limb_length",
-    "duplicate",     "speed", "unconfirmed", "body_jump"};
+    "outside_image", "self",  "background",  "occluded",  "limb_length",
+    "duplicate",     "speed", "unconfirmed", "body_jump", "new_track"};
 
 struct PlausibilityParams {
   bool enabled = true;
@@ -129,6 +137,10 @@ struct PlausibilityParams {
   // How fast a whole person can move (body_jump): ISO 13855's walking speed, 1.6 m/s.
   double body_speed_mps = 1.6;
   double body_margin_m = 0.3;  // the trunk points' own spread in depth (a leaning head)
+  // A new track nothing anchors needs the next frame's measurement (new_track), except
+  // within this distance of the robot's body (the PPS's activation is reached at about 0.3 m).
+  bool new_track_confirm = true;
+  double new_track_near_m = 0.3;
 };
 
 // Throws StereoInputError naming the field if a parameter is out of range.
@@ -224,6 +236,8 @@ class PlausibilityGate {
   void checkConfirmed(const Keypoints2D& keypoints, const Skeleton3D& raw,
                       const std::array<bool, kNumKeypoints>& anchored,
                       std::array<int, kNumKeypoints>& reason) const;
+  void checkNewTrack(const Skeleton3D& raw, const std::array<bool, kNumKeypoints>& anchored,
+                     const SelfModel* self, std::array<int, kNumKeypoints>& reason);
   void learn(const Skeleton3D& accepted);
 
   PlausibilityParams params_;
@@ -233,6 +247,15 @@ class PlausibilityGate {
   double last_t_ = 0.0;
   std::array<LimbState, kNumLimbs> limbs_{};
   std::array<Track, kNumKeypoints> tracks_{};
+  // A new track's first measurement (new_track), of frame `frame`.
+  struct Candidate {
+    bool valid = false;
+    Eigen::Vector3d p_R = Eigen::Vector3d::Zero();
+    double t = 0.0;
+    long frame = 0;
+  };
+  std::array<Candidate, kNumKeypoints> candidates_{};
+  long frame_ = 0;  // frames applied since the last reset
   // Where the body was last accepted: its depth (the accepted trunk points' median) and when.
   bool has_body_ = false;
   double body_z_ = 0.0, body_t_ = 0.0;

@@ -170,6 +170,13 @@ cfg::NodePtr plausibilitySchema() {
         cfg::Double(g.confirm_confidence,
                     "below this 2D confidence a keypoint needs an accepted neighbour holding it",
                     0.0, 1.0)},
+       {"new_track_confirm",
+        cfg::Bool(g.new_track_confirm,
+                  "a new track nothing anchors needs the next frame's measurement within reach")},
+       {"new_track_near_m",
+        cfg::Double(g.new_track_near_m,
+                    "... except this near the robot's body (m), where it starts at once", 0.0,
+                    2.0)},
        {"body_speed_mps",
         cfg::Double(g.body_speed_mps,
                     "the whole body (its trunk's depth) moves no faster than this (m/s)", 0.01,
@@ -237,6 +244,8 @@ PlausibilityParams plausibilityFromNode(const YAML::Node& g) {
   p.reacquire_s = g["reacquire_s"].as<double>();
   p.reacquire_frames = g["reacquire_frames"].as<int>();
   p.confirm_confidence = g["confirm_confidence"].as<double>();
+  p.new_track_confirm = g["new_track_confirm"].as<bool>();
+  p.new_track_near_m = g["new_track_near_m"].as<double>();
   p.body_speed_mps = g["body_speed_mps"].as<double>();
   p.body_margin_m = g["body_margin_m"].as<double>();
   return p;

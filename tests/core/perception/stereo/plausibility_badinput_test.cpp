@@ -45,6 +45,8 @@ TEST(PlausibilityBadInput, ParametersOutOfRangeNameTheField) {
             std::string::npos);
   EXPECT_NE(err([](auto& p) { p.body_speed_mps = 0.0; }).find("body_speed_mps"), std::string::npos);
   EXPECT_NE(err([](auto& p) { p.body_margin_m = -0.1; }).find("body_margin_m"), std::string::npos);
+  EXPECT_NE(err([](auto& p) { p.new_track_near_m = -0.1; }).find("new_track_near_m"),
+            std::string::npos);
   EXPECT_EQ(err([](auto&) {}), "");
 }
 
@@ -66,4 +68,8 @@ TEST(PlausibilityBadInput, ConfigErrorsNameFileAndKey) {
   EXPECT_NE(m.find("plausibility.confirm_confidence"), std::string::npos) << m;
   m = err("plausibility: {body_speed_mps: 0}");
   EXPECT_NE(m.find("plausibility.body_speed_mps"), std::string::npos) << m;
+  m = err("plausibility: {new_track_near_m: 3}");
+  EXPECT_NE(m.find("plausibility.new_track_near_m"), std::string::npos) << m;
+  m = err("plausibility: {new_track_confirm: maybe}");
+  EXPECT_NE(m.find("plausibility.new_track_confirm"), std::string::npos) << m;
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/kinematics/robot_model.hpp"
+#include "core/perception/stereo/self_model.hpp"
 #include "scene_fixtures.hpp"
 
 namespace st = ppsbed::core::stereo;
@@ -486,10 +488,13 @@ TEST(Plausibility, AnElbowItsShoulderDoesNotHoldDoesNotVetoItsHand) {
 // A hand the network is unsure of (confidence 0.2, below confirm_confidence 0.5) that nothing
 // vouches for — its elbow not seen, no track of its own (first seen now) — is a guess: it goes
 // as unconfirmed, though it lies within the whole arm's reach. The same hand seen at 0.6
-// passes; so does the unsure one held by its elbow at this person's forearm length.
+// passes; so does the unsure one held by its elbow at this person's forearm length. (The
+// new-track check, which holds every first sighting nothing anchors back one frame, is off:
+// ALoneFirstSightingStartsATrackOnlyWhenTheNextFrameSeesItThere tests it.)
 TEST(Plausibility, AnUnsureHandWithNothingToVouchForItIsUnconfirmed) {
   Rig rig;
   st::PlausibilityParams params;
+  params.new_track_confirm = false;
   const auto p = personInCamera();
   const auto run = [&](double confidence, bool elbow_seen) {
     st::PlausibilityGate gate(params);
@@ -620,4 +625,130 @@ TEST(Plausibility, ABodyFartherThanItCanHaveGotIsHeldOffUntilItCouldHave) {
   gate.apply(f.kp, rig.rect, rig.disparity, f.raw, after);
   EXPECT_EQ(after.total(), 0);
   EXPECT_EQ(onlyDropped(f.raw), -1);
+}
+
+namespace {
+
+// A gate that has learned the person with its left arm's elbow and both hands unseen: a
+// left hand measured now has no track and nothing anchors it (no elbow holds it).
+double learnWithoutHands(st::PlausibilityGate& gate, const Rig& rig, int n,
+                         st::PlausibilityCounts& counts) {
+  for (int i = 0; i < n; ++i) {
+    Frame f = frameOf(rig, personInCamera(), i * kDt);
+    for (Keypoint k : {Keypoint::kLeftElbow, Keypoint::kLeftHand, Keypoint::kRightHand})
+      f.raw.points[I(k)].valid = false;
+    gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+  }
+  return n * kDt;
+}
+
+// This frame: the person with its left hand at p_C (left elbow and right hand unseen).
+Frame leftHandAt(const Rig& rig, const Eigen::Vector3d& p_C, double time) {
+  auto p = personInCamera();
+  p[I(Keypoint::kLeftHand)] = p_C;
+  Frame f = frameOf(rig, p, time);
+  f.raw.points[I(Keypoint::kLeftElbow)].valid = f.raw.points[I(Keypoint::kRightHand)].valid = false;
+  return f;
+}
+
+}  // namespace
+
+// A left hand first seen, nothing anchoring it: dropped as new_track on that frame; the next
+// frame measures it 3 cm on, within reach (2.5 · 1/30 + 0.06 = 0.143 m): it passes. A guess
+// that jumps 0.30 m between two frames starts no track until a frame sees it where the one
+// before did; nor does one seen again after a frame without it.
+TEST(Plausibility, ALoneFirstSightingStartsATrackOnlyWhenTheNextFrameSeesItThere) {
+  Rig rig;
+  st::PlausibilityParams params;
+  const int fresh = static_cast<int>(st::Implausible::kNewTrack);
+  const int hand = I(Keypoint::kLeftHand);
+  const Eigen::Vector3d p = personInCamera()[hand];
+  {
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    const double t0 = learnWithoutHands(gate, rig, params.learn_samples, counts);
+    ASSERT_EQ(counts.total(), 0);
+    Frame a = leftHandAt(rig, p, t0);
+    gate.apply(a.kp, rig.rect, rig.disparity, a.raw, counts);
+    EXPECT_FALSE(a.raw.points[hand].valid);
+    EXPECT_EQ(counts.dropped[fresh][hand], 1);
+    EXPECT_EQ(counts.total(), 1);
+    Frame b = leftHandAt(rig, p + Eigen::Vector3d(0.03, 0.0, 0.0), t0 + kDt);
+    gate.apply(b.kp, rig.rect, rig.disparity, b.raw, counts);
+    EXPECT_TRUE(b.raw.points[hand].valid);
+    EXPECT_EQ(counts.total(), 1);
+  }
+  {
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    const double t0 = learnWithoutHands(gate, rig, params.learn_samples, counts);
+    const Eigen::Vector3d jumped = p + Eigen::Vector3d(0.0, -0.30, 0.0);
+    ASSERT_GT(0.30, params.max_speed_mps * kDt + params.speed_margin_m);
+    const std::array<std::pair<Eigen::Vector3d, bool>, 4> frames = {{
+        {p, false},       // first sighting
+        {jumped, false},  // 0.30 m from it: another guess
+        {jumped, true},   // where the last frame saw it: a track
+        {jumped, true},
+    }};
+    for (int i = 0; i < 4; ++i) {
+      Frame f = leftHandAt(rig, frames[i].first, t0 + i * kDt);
+      gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+      EXPECT_EQ(f.raw.points[hand].valid, frames[i].second) << i;
+    }
+    EXPECT_EQ(counts.dropped[fresh][hand], 2);
+    EXPECT_EQ(counts.total(), 2);
+  }
+  {
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    const double t0 = learnWithoutHands(gate, rig, params.learn_samples, counts);
+    for (int i = 0; i < 4; ++i) {  // frame 1 does not measure the hand
+      Frame f = leftHandAt(rig, p, t0 + i * kDt);
+      if (i == 1) f.raw.points[hand].valid = false;
+      gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
+      if (i != 1) EXPECT_EQ(f.raw.points[hand].valid, i == 3) << i;
+    }
+    EXPECT_EQ(counts.dropped[fresh][hand], 2);
+  }
+  {  // off: the first sighting passes
+    params.new_track_confirm = false;
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    const double t0 = learnWithoutHands(gate, rig, params.learn_samples, counts);
+    Frame a = leftHandAt(rig, p, t0);
+    gate.apply(a.kp, rig.rect, rig.disparity, a.raw, counts);
+    EXPECT_TRUE(a.raw.points[hand].valid);
+    EXPECT_EQ(counts.total(), 0);
+  }
+}
+
+// Near the robot a first sighting starts its track at once: the same lone left hand with the
+// robot's body (a 5 cm sphere) 0.20 m from it — 0.15 m from its surface, inside
+// new_track_near_m (0.3 m), outside self_margin_m (0.08 m) — passes on its first frame; with
+// the sphere 0.55 m away (0.50 m from its surface) it is new_track.
+TEST(Plausibility, AFirstSightingNearTheRobotStartsItsTrackAtOnce) {
+  Rig rig;
+  st::PlausibilityParams params;
+  const int hand = I(Keypoint::kLeftHand);
+  const Eigen::Vector3d p_R = rig.X_RCl * personInCamera()[hand];
+  ppsbed::core::kinematics::RobotModel robot;
+  robot.links.resize(1);
+  ppsbed::core::kinematics::Geometry ball;
+  ball.type = ppsbed::core::kinematics::GeometryType::kSphere;
+  ball.size = {0.05, 0.05, 0.05};
+  robot.links[0].collisions = {ball};
+  for (const auto& [offset, passes] : {std::pair{0.20, true}, std::pair{0.55, false}}) {
+    st::SelfModel self(robot);
+    const std::vector<Eigen::Isometry3d> X_RL = {
+        Eigen::Isometry3d(Eigen::Translation3d(p_R + Eigen::Vector3d(offset, 0.0, 0.0)))};
+    self.setPose(X_RL);
+    ASSERT_NEAR(self.distance(p_R), offset - 0.05, 1e-12);
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    const double t0 = learnWithoutHands(gate, rig, params.learn_samples, counts);
+    Frame a = leftHandAt(rig, personInCamera()[hand], t0);
+    gate.apply(a.kp, rig.rect, rig.disparity, a.raw, counts, &self);
+    EXPECT_EQ(a.raw.points[hand].valid, passes) << offset;
+    EXPECT_EQ(counts.of(st::Implausible::kNewTrack), passes ? 0 : 1) << offset;
+  }
 }

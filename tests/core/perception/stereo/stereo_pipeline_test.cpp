@@ -55,6 +55,15 @@ struct PersonView {
   ppsbed::core::StereoFrame frame;
   Keypoints2D kp;
 };
+// The person's three keypoints are not a body the plausibility stage can anchor, so each
+// starts no track on its first frame (new_track, plausibility_test.cpp): for the tests that
+// read a fresh pipeline's first frame, that check is off.
+st::StereoParams firstFrameParams() {
+  st::StereoParams p;
+  p.plausibility.new_track_confirm = false;
+  return p;
+}
+
 PersonView personAtOneMetre() {
   const Person person(1.0);
   Eigen::Isometry3d X_RCl, X_RCr;
@@ -118,7 +127,7 @@ TEST(StereoPipeline, HeadAndHandsAtOneMetreWithinTwoCentimetres) {
 
 TEST(StereoPipeline, EyesMoveBetweenFramesRectificationFollows) {
   const Person person(0.8);
-  st::StereoPipeline pipe(st::StereoParams{});
+  st::StereoPipeline pipe(firstFrameParams());
   Skeleton3D skel;
   Obstacles obs;
   int frame_index = 0;
@@ -141,7 +150,7 @@ TEST(StereoPipeline, EyesMoveBetweenFramesRectificationFollows) {
 
 TEST(StereoPipeline, NoKeypointsThenHoldThenDrop) {
   auto [frame, kp] = personAtOneMetre();
-  st::StereoPipeline pipe(st::StereoParams{});
+  st::StereoPipeline pipe(firstFrameParams());
   Skeleton3D skel;
   Obstacles obs;
   ASSERT_EQ(pipe.process(frame, kp, skel, obs).status, st::FrameStatus::kOk);
