@@ -87,6 +87,9 @@ FrameJob jobOf(const core::StereoFrame& f) {
 core::stereo::StereoParams surfaceParams() {
   core::stereo::StereoParams p;
   p.skeleton.surface_to_centre = false;
+  // Three lone keypoints nothing anchors: each would start its track a frame late
+  // (new_track), and the first frame's skeleton is what the surface test reads.
+  p.plausibility.new_track_confirm = false;
   return p;
 }
 

@@ -198,6 +198,8 @@ perception:
       reacquire_s: 0.5
       reacquire_frames: 4
       confirm_confidence: 0.5
+      new_track_confirm: true
+      new_track_near_m: 0.3
       body_speed_mps: 1.6
       body_margin_m: 0.3
 render:
