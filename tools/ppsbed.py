@@ -158,7 +158,8 @@ def perception_failures(run, bound_m=FAILURE_BOUND_M, network_px=FAILURE_NETWORK
             "range_m", "cause"]
     if d.empty:
         return pd.DataFrame(columns=cols)
-    d = d.sort_values(["keypoint", "t"], kind="stable").copy()
+    # perception.csv's own error_m is left empty where the truth is hidden: recomputed for all.
+    d = d.sort_values(["keypoint", "t"], kind="stable")
     d["error_m"] = ((d.out_x - d.true_x) ** 2 + (d.out_y - d.true_y) ** 2 +
                     (d.out_z - d.true_z) ** 2) ** 0.5
     d["error_2d_px"] = ((d.u - d.true_u) ** 2 + (d.v - d.true_v) ** 2) ** 0.5

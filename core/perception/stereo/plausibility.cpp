@@ -379,20 +379,13 @@ void PlausibilityGate::checkNewTrack(const Skeleton3D& raw,
                                      std::array<int, kNumKeypoints>& reason) {
   if (!params_.new_track_confirm) return;
   for (int k = 0; k < kNumKeypoints; ++k) {
-    Candidate& c = candidates_[k];
-    if (!raw.points[k].valid || reason[k] != kNone || anchored[k] || tracks_[k].has_ref) {
-      c.valid = false;
-      continue;
-    }
+    if (!raw.points[k].valid || reason[k] != kNone || anchored[k] || tracks_[k].has_ref) continue;
     const Eigen::Vector3d& p = raw.points[k].p_R;
     if (self && self->distance(p) <= params_.new_track_near_m) continue;
-    const double dt = raw.t - c.t;
-    if (c.valid && c.frame == frame_ - 1 &&
-        (p - c.p_R).norm() <= params_.max_speed_mps * dt + params_.speed_margin_m) {
-      c.valid = false;
-      continue;
-    }
-    c = {true, p, raw.t, frame_};
+    Candidate& c = candidates_[k];
+    const double reach = params_.max_speed_mps * (raw.t - c.t) + params_.speed_margin_m;
+    if (c.frame == frame_ - 1 && (p - c.p_R).norm() <= reach) continue;  // confirmed
+    c = {p, raw.t, frame_};
     reason[k] = static_cast<int>(Implausible::kNewTrack);
   }
 }

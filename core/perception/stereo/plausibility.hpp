@@ -247,12 +247,12 @@ class PlausibilityGate {
   double last_t_ = 0.0;
   std::array<LimbState, kNumLimbs> limbs_{};
   std::array<Track, kNumKeypoints> tracks_{};
-  // A new track's first measurement (new_track), of frame `frame`.
+  // A new track's first measurement (new_track), of frame `frame` (only the next frame
+  // confirms it; −2 is no frame's predecessor).
   struct Candidate {
-    bool valid = false;
     Eigen::Vector3d p_R = Eigen::Vector3d::Zero();
     double t = 0.0;
-    long frame = 0;
+    long frame = -2;
   };
   std::array<Candidate, kNumKeypoints> candidates_{};
   long frame_ = 0;  // frames applied since the last reset

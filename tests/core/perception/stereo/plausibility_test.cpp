@@ -706,7 +706,9 @@ TEST(Plausibility, ALoneFirstSightingStartsATrackOnlyWhenTheNextFrameSeesItThere
       Frame f = leftHandAt(rig, p, t0 + i * kDt);
       if (i == 1) f.raw.points[hand].valid = false;
       gate.apply(f.kp, rig.rect, rig.disparity, f.raw, counts);
-      if (i != 1) EXPECT_EQ(f.raw.points[hand].valid, i == 3) << i;
+      if (i != 1) {
+        EXPECT_EQ(f.raw.points[hand].valid, i == 3) << i;
+      }
     }
     EXPECT_EQ(counts.dropped[fresh][hand], 2);
   }
