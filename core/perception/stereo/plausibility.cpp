@@ -15,6 +15,27 @@ using K = Keypoint;
 constexpr int idx(Keypoint k) { return static_cast<int>(k); }
 constexpr int kNone = -1;
 
+// The arms from the trunk outwards, left then right.
+constexpr std::array<std::array<Keypoint, 3>, 2> kArms = {
+    {{K::kLeftShoulder, K::kLeftElbow, K::kLeftHand},
+     {K::kRightShoulder, K::kRightElbow, K::kRightHand}}};
+
+// Distance (m) from p to an arm's present parts: to its upper arm or forearm where both ends
+// are present, to a lone part otherwise; infinite when none is.
+template <class Present>
+double distanceToArm(const Skeleton3D& raw, const std::array<Keypoint, 3>& arm,
+                     const Present& present, const Eigen::Vector3d& p) {
+  const auto at = [&](Keypoint k) -> const Eigen::Vector3d& { return raw.points[idx(k)].p_R; };
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < 3; ++j) {
+    if (!present(arm[j])) continue;
+    const double d = j < 2 && present(arm[j + 1]) ? distanceToSegment(p, at(arm[j]), at(arm[j + 1]))
+                                                  : (p - at(arm[j])).norm();
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 constexpr std::array<Keypoint, 5> kTrunk = {K::kHead, K::kLeftShoulder, K::kRightShoulder,
                                             K::kLeftHip, K::kRightHip};
 bool isTrunk(int k) {
@@ -308,24 +329,13 @@ void PlausibilityGate::checkDuplicates(const Skeleton3D& raw,
     return raw.points[idx(k)].valid && reason[idx(k)] == kNone;
   };
   const auto p = [&](Keypoint k) -> const Eigen::Vector3d& { return raw.points[idx(k)].p_R; };
-  const std::array<std::array<Keypoint, 3>, 2> arms = {
-      {{K::kLeftShoulder, K::kLeftElbow, K::kLeftHand},
-       {K::kRightShoulder, K::kRightElbow, K::kRightHand}}};
   std::array<int, kNumKeypoints> found;
   found.fill(kNone);
-  for (int side = 0; side < 2; ++side) {
-    const auto& other = arms[1 - side];
-    for (Keypoint k : {arms[side][1], arms[side][2]}) {
-      if (!present(k) || !weak[idx(k)]) continue;
-      for (int j = 0; j < 3; ++j) {
-        if (!present(other[j])) continue;
-        const double d = j < 2 && present(other[j + 1])
-                             ? distanceToSegment(p(k), p(other[j]), p(other[j + 1]))
-                             : (p(k) - p(other[j])).norm();
-        if (d <= params_.duplicate_m) found[idx(k)] = static_cast<int>(Implausible::kDuplicate);
-      }
-    }
-  }
+  for (int side = 0; side < 2; ++side)
+    for (Keypoint k : {kArms[side][1], kArms[side][2]})
+      if (present(k) && weak[idx(k)] &&
+          distanceToArm(raw, kArms[1 - side], present, p(k)) <= params_.duplicate_m)
+        found[idx(k)] = static_cast<int>(Implausible::kDuplicate);
   // An elbow or hand of each arm at the same place: the one its own arm holds worse goes
   // (both when neither is held by its parent).
   for (Keypoint a : {K::kLeftElbow, K::kLeftHand})
@@ -337,6 +347,22 @@ void PlausibilityGate::checkDuplicates(const Skeleton3D& raw,
     }
   for (int k = 0; k < kNumKeypoints; ++k)
     if (found[k] != kNone) reason[k] = found[k];
+}
+
+// A duplicate that lies on the other arm as passed this frame (after every check) ends its
+// hold (PlausibilityParams::duplicate_ends_hold). Both hands dropped at one place end no hold:
+// the PPS would lose the part there.
+void PlausibilityGate::markEndsHold(const Skeleton3D& raw,
+                                    const std::array<int, kNumKeypoints>& reason) {
+  if (!params_.duplicate_ends_hold) return;
+  const auto accepted = [&](Keypoint k) {
+    return raw.points[idx(k)].valid && reason[idx(k)] == kNone;
+  };
+  for (int side = 0; side < 2; ++side)
+    for (Keypoint k : {kArms[side][1], kArms[side][2]})
+      if (raw.points[idx(k)].valid && reason[idx(k)] == static_cast<int>(Implausible::kDuplicate))
+        ends_hold_[idx(k)] = distanceToArm(raw, kArms[1 - side], accepted,
+                                           raw.points[idx(k)].p_R) <= params_.duplicate_m;
 }
 
 // A reference is given up — after reacquire_s, or after reacquire_frames speed rejections in
@@ -477,6 +503,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   started_ = true;
   last_t_ = raw.t;
   ++frame_;
+  ends_hold_.fill(false);
   if (!params_.enabled || !rectifier.valid()) return;
   std::array<int, kNumKeypoints> reason;
   reason.fill(kNone);
@@ -518,6 +545,7 @@ void PlausibilityGate::apply(const Keypoints2D& keypoints, const Rectifier& rect
   checkSpeed(raw, anchored, reason);
   checkConfirmed(keypoints, raw, anchored, reason);
   checkNewTrack(raw, anchored, self, reason);
+  markEndsHold(raw, reason);
   for (int k = 0; k < kNumKeypoints; ++k) {
     if (!raw.points[k].valid) continue;
     if (reason[k] != kNone) {

@@ -141,6 +141,11 @@ struct PlausibilityParams {
   // within this distance of the robot's body (the PPS's activation is reached at about 0.3 m).
   bool new_track_confirm = true;
   double new_track_near_m = 0.3;
+  // An elbow or hand dropped as the other arm labelled twice (duplicate), lying where that
+  // arm is passed this frame, ends its own hold: the network's label is on the other arm, so
+  // the position kept from before is not the part's any more (the PPS keeps an obstacle at
+  // that place under the other arm's name).
+  bool duplicate_ends_hold = true;
 };
 
 // Throws StereoInputError naming the field if a parameter is out of range.
@@ -196,6 +201,8 @@ class PlausibilityGate {
 
   // The learned length of a limb (m), or a negative value while still learning.
   double learnedLength(Limb limb) const;
+  // Whether keypoint k's hold ends this frame (PlausibilityParams::duplicate_ends_hold).
+  bool endsHold(int k) const { return ends_hold_[k]; }
 
  private:
   struct LimbState {
@@ -239,6 +246,7 @@ class PlausibilityGate {
   void checkNewTrack(const Skeleton3D& raw, const std::array<bool, kNumKeypoints>& anchored,
                      const SelfModel* self, std::array<int, kNumKeypoints>& reason);
   void learn(const Skeleton3D& accepted);
+  void markEndsHold(const Skeleton3D& raw, const std::array<int, kNumKeypoints>& reason);
 
   PlausibilityParams params_;
   Eigen::Isometry3d X_ClrR_ = Eigen::Isometry3d::Identity();  // this frame's R → Cl'
@@ -255,7 +263,8 @@ class PlausibilityGate {
     long frame = -2;
   };
   std::array<Candidate, kNumKeypoints> candidates_{};
-  long frame_ = 0;  // frames applied since the last reset
+  std::array<bool, kNumKeypoints> ends_hold_{};  // this frame's, see endsHold
+  long frame_ = 0;                               // frames applied since the last reset
   // Where the body was last accepted: its depth (the accepted trunk points' median) and when.
   bool has_body_ = false;
   double body_z_ = 0.0, body_t_ = 0.0;

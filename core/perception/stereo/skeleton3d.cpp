@@ -173,6 +173,7 @@ SkeletonFilter::SkeletonFilter(const Skeleton3DParams& params)
 
 void SkeletonFilter::reset() {
   started_ = false;
+  release_.fill(false);
   for (auto& tr : tracks_) {
     tr.count = tr.next = 0;
     tr.has_output = false;
@@ -221,13 +222,14 @@ void SkeletonFilter::update(const Skeleton3D& raw, Skeleton3D& filtered,
       tr.has_output = true;
       tr.last_measured_t = t;
       status[k] = KeypointStatus::kMeasured;
-    } else if (tr.has_output && t - tr.last_measured_t <= hold_) {
+    } else if (tr.has_output && t - tr.last_measured_t <= hold_ && !release_[k]) {
       status[k] = KeypointStatus::kHeld;
     } else {
       tr.has_output = false;
       tr.count = tr.next = 0;
       status[k] = KeypointStatus::kLost;
     }
+    release_[k] = false;
     filtered.points[k].valid = status[k] != KeypointStatus::kLost;
     filtered.points[k].p_R = filtered.points[k].valid ? tr.output : Eigen::Vector3d::Zero();
   }

@@ -121,6 +121,8 @@ class SkeletonFilter {
   void updateEmpty(double t, Skeleton3D& filtered,
                    std::array<KeypointStatus, kNumKeypoints>& status);
   void reset();
+  // Ends keypoint k's hold at the next update: not measured there, it is lost, not held.
+  void release(int k) { release_[k] = true; }
 
  private:
   struct Track {
@@ -138,6 +140,7 @@ class SkeletonFilter {
   bool started_ = false;
   double last_t_ = 0.0;
   std::array<Track, kNumKeypoints> tracks_;
+  std::array<bool, kNumKeypoints> release_{};
 };
 
 // Step 4. Clears and fills `obstacles` (capacity reserved by the caller keeps it allocation

@@ -177,6 +177,9 @@ cfg::NodePtr plausibilitySchema() {
         cfg::Double(g.new_track_near_m,
                     "... except this near the robot's body (m), where it starts at once", 0.0,
                     2.0)},
+       {"duplicate_ends_hold",
+        cfg::Bool(g.duplicate_ends_hold,
+                  "an elbow or hand dropped as the other arm labelled twice ends its hold")},
        {"body_speed_mps",
         cfg::Double(g.body_speed_mps,
                     "the whole body (its trunk's depth) moves no faster than this (m/s)", 0.01,
@@ -246,6 +249,7 @@ PlausibilityParams plausibilityFromNode(const YAML::Node& g) {
   p.confirm_confidence = g["confirm_confidence"].as<double>();
   p.new_track_confirm = g["new_track_confirm"].as<bool>();
   p.new_track_near_m = g["new_track_near_m"].as<double>();
+  p.duplicate_ends_hold = g["duplicate_ends_hold"].as<bool>();
   p.body_speed_mps = g["body_speed_mps"].as<double>();
   p.body_margin_m = g["body_margin_m"].as<double>();
   return p;

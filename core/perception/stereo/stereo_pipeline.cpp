@@ -84,6 +84,8 @@ FrameReport StereoPipeline::finish(const Keypoints2D& keypoints, Skeleton3D& ske
   for (int k = 0; k < kNumKeypoints; ++k)
     if (raw_.points[k].valid) report.self_m[k] = self_.distance(raw_.points[k].p_R);
   gate_.apply(kp, rectifier_, disparity_, raw_, report.plausibility, &self_);
+  for (int k = 0; k < kNumKeypoints; ++k)
+    if (gate_.endsHold(k)) filter_.release(k);
   std::array<bool, kNumKeypoints> corrected;
   report.limbs_corrected = applyLimbConstraints(raw_.points, params_.skeleton.limbs, corrected);
   filter_.update(raw_, skeleton, report.keypoint_status);

@@ -72,4 +72,6 @@ TEST(PlausibilityBadInput, ConfigErrorsNameFileAndKey) {
   EXPECT_NE(m.find("plausibility.new_track_near_m"), std::string::npos) << m;
   m = err("plausibility: {new_track_confirm: maybe}");
   EXPECT_NE(m.find("plausibility.new_track_confirm"), std::string::npos) << m;
+  m = err("plausibility: {duplicate_ends_hold: 1.5}");
+  EXPECT_NE(m.find("plausibility.duplicate_ends_hold"), std::string::npos) << m;
 }

@@ -384,6 +384,54 @@ TEST(Plausibility, AHandOnTheOtherArmIsThatArmLabelledTwice) {
             1);
 }
 
+// The duplicate's hold ends where the other arm is passed at its place (the network's label
+// is on that arm, the PPS keeps the part there under its name); not where both hands are
+// dropped at one place (nothing would be left there), nor for another reason, nor when off.
+TEST(Plausibility, ADuplicateOnTheOtherArmAsPassedEndsItsHold) {
+  Rig rig;
+  for (const bool on : {true, false}) {
+    st::PlausibilityParams params;
+    params.duplicate_ends_hold = on;
+    st::PlausibilityGate gate(params);
+    st::PlausibilityCounts counts;
+    double time = learn(gate, rig, params.learn_samples, counts);
+    auto p = personInCamera();
+    p[I(Keypoint::kRightHand)] = p[I(Keypoint::kLeftHand)] + Eigen::Vector3d(0.02, 0, 0);
+    Frame g = frameOf(rig, p, time + 0.3);
+    g.raw.points[I(Keypoint::kRightElbow)].valid = false;
+    gate.apply(g.kp, rig.rect, rig.disparity, g.raw, counts);
+    ASSERT_FALSE(g.raw.points[I(Keypoint::kRightHand)].valid);
+    ASSERT_TRUE(g.raw.points[I(Keypoint::kLeftHand)].valid);
+    EXPECT_EQ(gate.endsHold(I(Keypoint::kRightHand)), on) << "on " << on;
+    for (int k = 0; k < I(Keypoint::kLeftKnee); ++k) {
+      if (k != I(Keypoint::kRightHand)) {
+        EXPECT_FALSE(gate.endsHold(k)) << k;
+      }
+    }
+    // Both elbows unseen and both hands at one place: neither arm holds its hand, both go,
+    // and neither hold ends (the other arm's nearest passed part, its shoulder, is 0.5 m off).
+    time += 0.3 + kDt;
+    Frame h = frameOf(rig, p, time);
+    h.raw.points[I(Keypoint::kRightElbow)].valid = false;
+    h.raw.points[I(Keypoint::kLeftElbow)].valid = false;
+    gate.apply(h.kp, rig.rect, rig.disparity, h.raw, counts);
+    ASSERT_FALSE(h.raw.points[I(Keypoint::kRightHand)].valid);
+    ASSERT_FALSE(h.raw.points[I(Keypoint::kLeftHand)].valid);
+    EXPECT_FALSE(gate.endsHold(I(Keypoint::kRightHand)));
+    EXPECT_FALSE(gate.endsHold(I(Keypoint::kLeftHand)));
+    // A hand dropped for the background's depth ends no hold.
+    time += kDt;
+    auto q = personInCamera();
+    q[I(Keypoint::kRightHand)] *= 3.0 / q[I(Keypoint::kRightHand)].z();  // same pixel, 3 m
+    Frame b = frameOf(rig, q, time);
+    const int background = counts.of(st::Implausible::kBackground);
+    gate.apply(b.kp, rig.rect, rig.disparity, b.raw, counts);
+    EXPECT_EQ(counts.of(st::Implausible::kBackground), background + 1);
+    EXPECT_FALSE(b.raw.points[I(Keypoint::kRightHand)].valid);
+    EXPECT_FALSE(gate.endsHold(I(Keypoint::kRightHand)));
+  }
+}
+
 TEST(Plausibility, ALoneKeypointThatJumpedIsNotReacquiredUntilItIsHeld) {
   Rig rig;
   st::PlausibilityParams params;

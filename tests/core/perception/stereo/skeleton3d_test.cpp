@@ -345,6 +345,37 @@ TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
   EXPECT_EQ(status[5], st::KeypointStatus::kLost);
 }
 
+// A released keypoint (its hold ended by the plausibility stage) is lost at once, not held;
+// the others keep their hold, and a measurement after the release starts a new track.
+TEST(SkeletonFilter, AReleasedKeypointIsLostAtOnceOthersKeepTheirHold) {
+  st::Skeleton3DParams p;
+  st::SkeletonFilter f(p);
+  Skeleton3D out;
+  std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+  const Eigen::Vector3d pos(-0.9, -0.2, 0.4);
+  for (int i = 0; i < 10; ++i) {
+    Skeleton3D m = measured(i * 0.03, pos);
+    m.points[1] = m.points[0];
+    f.update(m, out, status);
+  }
+  f.release(0);
+  Skeleton3D none;
+  none.t = 0.30;
+  f.update(none, out, status);
+  EXPECT_EQ(status[0], st::KeypointStatus::kLost);
+  EXPECT_FALSE(out.points[0].valid);
+  EXPECT_EQ(status[1], st::KeypointStatus::kHeld);
+  EXPECT_EQ(out.points[1].p_R, pos);
+  none.t = 0.33;  // the release was for one update: keypoint 1 still held, 0 still lost
+  f.update(none, out, status);
+  EXPECT_EQ(status[0], st::KeypointStatus::kLost);
+  EXPECT_EQ(status[1], st::KeypointStatus::kHeld);
+  const Eigen::Vector3d moved(-0.5, 0.3, 0.2);
+  f.update(measured(0.36, moved), out, status);
+  EXPECT_EQ(status[0], st::KeypointStatus::kMeasured);
+  EXPECT_EQ(out.points[0].p_R, moved);
+}
+
 TEST(MakeObstacles, OnePerValidChosenPartWithItsValence) {
   st::Skeleton3DParams p;
   p.valence[static_cast<int>(Keypoint::kHead)] = 1.0;
