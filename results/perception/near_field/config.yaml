@@ -200,6 +200,7 @@ perception:
       confirm_confidence: 0.5
       new_track_confirm: true
       new_track_near_m: 0.3
+      duplicate_ends_hold: true
       body_speed_mps: 1.6
       body_margin_m: 0.3
 render:
