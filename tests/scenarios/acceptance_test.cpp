@@ -256,16 +256,17 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // The same acceptance with the full perception (render → BlazePose → stereo → skeleton3D):
 // the network's misses and false positives must not let the human touch the robot. The
 // perceived hand is off by centimetres (perception_error_m), which costs margin: half the
-// oracle's 0.03 m is asserted (measured: 0.028 m in static_reach), and in hand_vs_head the
+// oracle's 0.03 m is asserted (measured: 0.029 m in static_reach), and in hand_vs_head the
 // head is kept at least 0.07 m off.
 // Issue 16's targets for what the PPS gets (perception_error_m, scored against the rig's
 // anatomy): in every scenario the p99 of the passed keypoints whose truth is visible
 // <= 0.25 m. Over every passed keypoint (`passed`: the guessed hidden ones too) the same
-// 0.25 m is asserted in hand_vs_head (measured 0.248 m, with the new_track check); in circle
-// and static_reach it is 0.38 and 0.76 m, a finding (results/perception/README.md): the
-// network puts a hand it cannot see on another part of the person. What is asserted of
-// those is that they lie on the person: their distance to the true skeleton
-// (`hidden.off_skeleton_p99`, measured 0.10-0.15 m) <= the same 0.25 m, so the PPS gets no
+// 0.25 m is asserted in hand_vs_head (measured 0.248 m, with the new_track check) and in
+// circle (0.203 m, since a duplicate ends its hold: 0.381 m before); in static_reach it is
+// 0.725 m, a finding (results/perception/README.md): the network puts a hand it cannot see
+// on another part of the person. What is asserted of all three's hidden keypoints passed is
+// that they lie on the person: their distance to the true skeleton
+// (`hidden.off_skeleton_p99`, measured 0.10-0.12 m) <= the same 0.25 m, so the PPS gets no
 // obstacle where there is no one (with the self margin at 0.04 m, circle's had 19 on the
 // robot's arm, 0.38 m off). The hands' median <= 5 cm at >= 0.5 m from the eye with <= 20 %
 // dropout, <= 10 cm at 0.3-0.5 m. The far hands'
@@ -273,16 +274,16 @@ TEST(RunFolder, RefusesAnExistingFolderWithoutForce) {
 // hand_vs_head 11 % and 19 %: they hang at the image's bottom edge) and over the frames with
 // the whole hand in the image (`dropout_in_view`, 6 % and 12.5 %). circle's left hand beyond
 // 0.5 m is never wholly in view (it hangs at the bottom edge). static_reach's far right hand
-// (seen only while the person stands half outside the image): 18.8 % dropout with the whole
-// hand in view, asserted; over every frame 21.6 %, and its median, 10.5 cm, misses the 5 cm
-// where the network collapses the arm and puts the hand on the forearm, 15-20 cm nearer
+// (seen only while the person stands half outside the image): 0 % dropout with the whole
+// hand in view, asserted (<= 20 %); its median, 14.1 cm, misses the 5 cm where the network
+// collapses the arm and puts the hand on the forearm, 15-20 cm nearer
 // (results/perception/README.md); its left hand is that far in 3 frames: not asserted, a
 // finding.
 void expectPerceptionTargets(const std::string& scenario, const json& pe) {
   EXPECT_LE(pe["all"]["p99"].get<double>(), 0.25) << pe["all"].dump();
   ASSERT_GT(pe["hidden"]["samples"].get<int>(), 100) << pe["hidden"].dump();
   EXPECT_LE(pe["hidden"]["off_skeleton_p99"].get<double>(), 0.25) << pe["hidden"].dump();
-  if (scenario == "hand_vs_head") {
+  if (scenario != "static_reach") {
     EXPECT_LE(pe["passed"]["p99"].get<double>(), 0.25) << pe["passed"].dump();
   }
   const auto bin = [&](const char* hand, const char* range) -> const json& {

@@ -313,11 +313,16 @@ TEST(SkeletonFilter, TheilSenFollowsSteadyMotionWithoutTheMediansLag) {
   }
 }
 
-TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
-  st::Skeleton3DParams p;
-  st::SkeletonFilter f(p);
+// A default filter, its output and statuses.
+struct FilterRun {
+  st::SkeletonFilter f{st::Skeleton3DParams{}};
   Skeleton3D out;
   std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+};
+
+TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
+  FilterRun r;
+  auto& [f, out, status] = r;
   const Eigen::Vector3d pos(-0.9, -0.2, 0.4);
   for (int i = 0; i < 10; ++i) f.update(measured(i * 0.03, pos), out, status);
   const double t_last = 9 * 0.03;
@@ -348,10 +353,8 @@ TEST(SkeletonFilter, LostKeypointHeldForHoldTimeThenDroppedNeverAtOrigin) {
 // A released keypoint (its hold ended by the plausibility stage) is lost at once, not held;
 // the others keep their hold, and a measurement after the release starts a new track.
 TEST(SkeletonFilter, AReleasedKeypointIsLostAtOnceOthersKeepTheirHold) {
-  st::Skeleton3DParams p;
-  st::SkeletonFilter f(p);
-  Skeleton3D out;
-  std::array<st::KeypointStatus, ppsbed::core::kNumKeypoints> status;
+  FilterRun r;
+  auto& [f, out, status] = r;
   const Eigen::Vector3d pos(-0.9, -0.2, 0.4);
   for (int i = 0; i < 10; ++i) {
     Skeleton3D m = measured(i * 0.03, pos);
