@@ -161,7 +161,9 @@ TEST(Plot, TheErrorCurveIsWhereItsNumbersPutIt) {
 // A made-up camera run: the left hand passed with a 0.05 m error for 3 s, then in view but
 // missed for 3 s, then partly outside the image for 3 s. perception.png shows the two bands
 // (missed: #f4b6b6, partly outside: #dddddd) side by side, each a third of the time axis,
-// in the left hand's panel; an oracle run (no perception.csv) asked for it is exit 2.
+// in the left hand's panel. The right hand, hidden throughout, had a guess passed in the
+// middle 3 s: its panel shows that third as the band #cfe2f3. An oracle run (no
+// perception.csv) asked for it is exit 2.
 TEST(Plot, ThePerceptionFigureShowsWhereTheHandWasMissed) {
   const fs::path dir = freshDir("plot_perception") / "run";
   fs::create_directories(dir);
@@ -171,14 +173,16 @@ TEST(Plot, ThePerceptionFigureShowsWhereTheHandWasMissed) {
     ts << "t,q_l_shoulder_pitch,ee_error\n";
     for (int i = 0; i <= 450; ++i) ts << 0.02 * i << ",0,0.01\n";
     std::ofstream pc(dir / "perception.csv");
-    pc << "t,keypoint,visible,in_view,range_m,status,error_m\n";
+    pc << "t,keypoint,visible,in_view,range_m,status,error_m,out_x,out_y,out_z,true_x,true_y,"
+          "true_z\n";
     for (int i = 0; i < 270; ++i) {
       const double t = i / 30.0;
       const int phase = i / 90;  // 0 passed, 1 missed in view, 2 partly outside the image
       pc << t << ",l_hand,1," << (phase == 2 ? 0 : 1) << ",0.8,"
-         << (phase == 0 ? "measured,0.05" : "lost,") << "\n";
-      pc << t << ",head,1,1,0.5,measured,0.02\n";
-      pc << t << ",r_hand,0,0,1.1,lost,\n";
+         << (phase == 0 ? "measured,0.05" : "lost,") << ",,,,,,\n";
+      pc << t << ",head,1,1,0.5,measured,0.02,,,,,,\n";
+      pc << t << ",r_hand,0,0,1.1,"
+         << (phase == 1 ? "held,,-0.5,0.1,0.2,-0.5,-0.2,-0.2" : "lost,,,,,,,") << "\n";
     }
   }
   const auto r = runPpsbed({"plot", dir.string(), "--only", "perception", "--dpi", "100"});
@@ -210,6 +214,14 @@ TEST(Plot, ThePerceptionFigureShowsWhereTheHandWasMissed) {
   EXPECT_NEAR(outside.first, missed.second, 4);  // the second band follows the first
   // The passed third lies before both: the missed band starts about one band width in.
   EXPECT_GT(missed.first, w_missed * 3 / 4);
+  // The right hand's panel (the middle third): the guessed band where the missed one is above.
+  int row_r = -1;
+  for (int y = img.rows / 3 + img.rows / 24; y < 2 * img.rows / 3 && row_r < 0; ++y)
+    if (columns(y, {243, 226, 207}).second > 0) row_r = y;
+  ASSERT_GE(row_r, 0) << "no guessed band in the right hand's panel";
+  const auto guessed = columns(row_r, {243, 226, 207});
+  EXPECT_NEAR(guessed.first, missed.first, 4);
+  EXPECT_NEAR(guessed.second, missed.second, 4);
   // Asked for on a run without perception.csv: one line, exit 2.
   fs::remove(dir / "perception.csv");
   const auto none = runPpsbed({"plot", dir.string(), "--only", "perception"});

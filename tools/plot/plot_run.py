@@ -20,9 +20,11 @@ writes, in DIR (default RUN_DIR/figures):
   overview.png             the paper's layout: two distance-activation panels, the two
                            joints whose bounds shrank most, the end-effector error
   perception.png           (runs with camera perception: perception.csv) per hand and the
-                           head: the 3D error of what the PPS got (measured or held), the
-                           frames it was in view but nothing was passed (missed) and those it
-                           was only partly in the image, and the true range from the eye
+                           head: the 3D error of what the PPS got (measured or held) while
+                           the part was visible, the frames it was in view but nothing was
+                           passed (missed), those it was only partly in the image, those its
+                           truth was hidden and a guess was passed (counted, with how many
+                           were 0.25 m or more off), and the true range from the eye
 
 Exit status 2 on bad input (not a run folder, no rows), 3 if matplotlib is missing.
 """
@@ -465,6 +467,12 @@ def read_perception(run):
     # Each column converted once, then split by keypoint.
     col = {c: numeric(cols, c) for c in ("t", "visible", "in_view", "range_m", "error_m")}
     col["status"] = np.array(cols["status"], dtype=object)
+    # error_m is empty where the truth is hidden; what the PPS got there is scored from the
+    # output and the truth (the same as summary.json's `hidden`), where the file has them.
+    xyz = ["%s_%s" % (w, c) for w in ("out", "true") for c in "xyz"]
+    if all(c in cols for c in xyz):
+        v = {c: numeric(cols, c) for c in xyz}
+        col["hidden_error_m"] = np.sqrt(sum((v["out_" + c] - v["true_" + c]) ** 2 for c in "xyz"))
     return {k: {c: v[kp == k] for c, v in col.items()} for k in PERCEPTION_KEYPOINTS}
 
 
@@ -473,10 +481,12 @@ def perception_panel(ax, k, p):
     dt = np.median(np.diff(t)) if t.size > 1 else 1.0 / 30
     visible, in_view = p["visible"] == 1, p["in_view"] == 1
     passed = np.isfinite(p["error_m"])
+    guessed = ~visible & np.isin(p["status"], ["measured", "held"])  # passed, the truth hidden
     edges = np.append(t, t[-1] + dt) if t.size else t
     # The frame classes as full-height bands (one frame wide each).
     for mask, colour, label in ((visible & in_view & ~passed, "#f4b6b6", "in view, nothing passed (missed)"),
-                                (visible & ~in_view, "#dddddd", "partly outside the image")):
+                                (visible & ~in_view, "#dddddd", "partly outside the image"),
+                                (guessed, "#cfe2f3", "truth hidden, a guess passed (not plotted)")):
         if mask.any():
             ax.fill_between(edges, 0, 1, where=np.append(mask, False), step="post", color=colour, lw=0,
                             transform=ax.get_xaxis_transform(), label=label)
@@ -494,6 +504,10 @@ def perception_panel(ax, k, p):
         n_vis, "%.3f m" % np.median(e) if e.size else "–",
         "%.0f %%" % (100.0 * (1 - (passed & visible).sum() / n_vis)) if n_vis else "–", n_in,
         "%.0f %%" % (100.0 * (1 - (passed & visible & in_view).sum() / n_in)) if n_in else "–")
+    if guessed.any():
+        text += "; truth hidden, passed %d" % int(guessed.sum())
+        if "hidden_error_m" in p:
+            text += " (%d ≥ 0.25 m off)" % int((p["hidden_error_m"][guessed] >= 0.25).sum())
     ax.set_title(text, fontsize=8, loc="left")
     ax2 = ax.twinx()
     r = np.where(visible, p["range_m"], np.nan)
@@ -517,7 +531,8 @@ def fig_perception(run):
     axes[0].legend(list(legend.values()), list(legend.keys()), loc="upper left", bbox_to_anchor=(1.07, 1.0),
                    fontsize=8)
     axes[-1].set_xlabel("time (s)")
-    fig.suptitle(run.title("perception: the error of what the PPS got, against the rig's anatomy"), fontsize=11)
+    fig.suptitle(run.title("perception: the error of what the PPS got while the part was visible, "
+                           "against the rig's anatomy"), fontsize=11)
     fig.tight_layout()
     return fig
 
