@@ -203,7 +203,7 @@ table{{border-collapse:collapse;font-size:13px}} td,th{{border:1px solid #ccc;pa
 <h2>Onset distances and the PPS threshold distances</h2><img src="report/onset.png" alt="onsets">
 <h2>Where the avoidance fails: contact rate over direction and speed</h2><img src="report/direction_map.png" alt="map">
 <h2>The 10 worst runs</h2>
-<table><tr><th>run</th><th>parameters</th><th>min clearance (m)</th><th>pair</th><th>contacts</th><th>replay with video</th></tr>
+{where}<table><tr><th>run</th><th>parameters</th><th>min clearance (m)</th><th>pair</th><th>contacts</th><th>replay with video</th></tr>
 {worst}
 </table>
 <script>
@@ -244,13 +244,18 @@ def main():
     rate_table += "</table>"
     worst = "\n".join(
         f"<tr><td>{i}</td><td>{html.escape(p)}</td><td>{d:.4f}</td><td>{html.escape(str(pair))}</td><td>{c}</td><td><code>{html.escape(cmd)}</code></td></tr>"
-        for i, p, d, pair, c, cmd in worst_runs(done, os.path.abspath(a.folder)))
+        # The folder as it was given: tools/campaigns gives it relative to the repository root,
+        # so the committed reports' commands work from any clone's root.
+        for i, p, d, pair, c, cmd in worst_runs(done, os.path.normpath(a.folder)))
     n_fail = int((runs["status"] == "failed").sum())
     summary = (f"{len(done)} runs done, {n_fail} failed, {len(runs) - len(done) - n_fail} not run; "
                f"{int((done['contacts'] > 0).sum())} with a contact. Catalogue: catalog.sqlite (view <code>runs</code>).")
     with open(os.path.join(a.folder, "report.html"), "w") as f:
         f.write(PAGE.format(title=html.escape("Campaign " + os.path.basename(os.path.abspath(a.folder))),
-                            summary=summary, rate_table=rate_table, worst=worst))
+                            summary=summary, rate_table=rate_table, worst=worst,
+                            where="" if os.path.isabs(a.folder) else
+                            "<p>The replay commands run from the folder that <code>ppsbed report</code> ran in "
+                            "(for tools/campaigns' reports, the repository's root).</p>\n"))
     with open(os.path.join(figs, "summary.csv"), "w") as f:
         f.write("condition,runs,contact_rate,wilson_lo,wilson_hi,median_min_clearance_m\n")
         for (label, n, rate, lo, hi), med in zip(rates, medians):
