@@ -62,11 +62,12 @@ void record(const fs::path& dir, bool parallel) {
   const std::vector<std::string> joints = {"torso_pitch", "torso_roll", "torso_yaw", "a0", "a1",
                                            "a2",          "a3",         "a4",        "a5", "a6"};
   SafetyParams safety;
-  double clearance_wall_s = 0, log_wall_s = 0;
+  double distance_stage_wall_s = 0, log_wall_s = 0;
   const std::string link = "l_hand";
   const auto start = std::chrono::steady_clock::now();
   {
-    Bookkeeping b(probe, log, timing, joints, safety, 1, parallel, clearance_wall_s, log_wall_s);
+    Bookkeeping b(probe, log, timing, joints, safety, 1, parallel, distance_stage_wall_s,
+                  log_wall_s);
     for (int i = 0; i < kTicks; ++i) {
       TickInputs& in = b.next();
       in.t = 0.02 * i;
@@ -94,10 +95,13 @@ void record(const fs::path& dir, bool parallel) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timing.commit();
   log.finish(kTicks * 0.02);
-  // The two parts' wall times: each did work in every period, on one thread at a time, so
-  // each is positive and within the whole block's wall time.
-  EXPECT_GT(clearance_wall_s, 0.0) << "expected the clearance part's wall time accumulated";
-  EXPECT_LE(clearance_wall_s, elapsed_s) << "expected within the block's " << elapsed_s << " s";
+  // The two parts' wall times (durations, not clearances: the distance-query stage's and the
+  // log's; the clearances and margins are checked against closed forms in the next test):
+  // each did work in every period, on one thread at a time, so each is positive and within
+  // the whole block's wall time.
+  EXPECT_GT(distance_stage_wall_s, 0.0) << "expected the distance stage's wall time accumulated";
+  EXPECT_LE(distance_stage_wall_s, elapsed_s)
+      << "expected within the block's " << elapsed_s << " s";
   EXPECT_GT(log_wall_s, 0.0) << "expected the log part's wall time accumulated";
   EXPECT_LE(log_wall_s, elapsed_s) << "expected within the block's " << elapsed_s << " s";
 }

@@ -20,17 +20,22 @@ constexpr std::array<std::array<Keypoint, 3>, 2> kArms = {
     {{K::kLeftShoulder, K::kLeftElbow, K::kLeftHand},
      {K::kRightShoulder, K::kRightElbow, K::kRightHand}}};
 
-// Distance (m) from p to an arm's present parts: to its upper arm or forearm where both ends
-// are present, to a lone part otherwise; infinite when none is.
-template <class Present>
-double distanceToArm(const Skeleton3D& raw, const std::array<Keypoint, 3>& arm,
-                     const Present& present, const Eigen::Vector3d& p) {
+// Whether keypoint k is measured and no check has dropped it (so far) this frame.
+bool accepted(const Skeleton3D& raw, const std::array<int, kNumKeypoints>& reason, Keypoint k) {
+  return raw.points[idx(k)].valid && reason[idx(k)] == kNone;
+}
+
+// Distance (m) from p to an arm's accepted parts: to its upper arm or forearm where both ends
+// are accepted, to a lone part otherwise; infinite when none is.
+double distanceToArm(const Skeleton3D& raw, const std::array<int, kNumKeypoints>& reason,
+                     const std::array<Keypoint, 3>& arm, const Eigen::Vector3d& p) {
   const auto at = [&](Keypoint k) -> const Eigen::Vector3d& { return raw.points[idx(k)].p_R; };
   double best = std::numeric_limits<double>::infinity();
   for (int j = 0; j < 3; ++j) {
-    if (!present(arm[j])) continue;
-    const double d = j < 2 && present(arm[j + 1]) ? distanceToSegment(p, at(arm[j]), at(arm[j + 1]))
-                                                  : (p - at(arm[j])).norm();
+    if (!accepted(raw, reason, arm[j])) continue;
+    const double d = j < 2 && accepted(raw, reason, arm[j + 1])
+                         ? distanceToSegment(p, at(arm[j]), at(arm[j + 1]))
+                         : (p - at(arm[j])).norm();
     best = std::min(best, d);
   }
   return best;
@@ -325,16 +330,14 @@ void PlausibilityGate::checkDuplicates(const Skeleton3D& raw,
                                        const std::array<bool, kNumKeypoints>& weak,
                                        const std::array<double, kNumKeypoints>& hold,
                                        std::array<int, kNumKeypoints>& reason) const {
-  const auto present = [&](Keypoint k) {
-    return raw.points[idx(k)].valid && reason[idx(k)] == kNone;
-  };
+  const auto present = [&](Keypoint k) { return accepted(raw, reason, k); };
   const auto p = [&](Keypoint k) -> const Eigen::Vector3d& { return raw.points[idx(k)].p_R; };
   std::array<int, kNumKeypoints> found;
   found.fill(kNone);
   for (int side = 0; side < 2; ++side)
     for (Keypoint k : {kArms[side][1], kArms[side][2]})
       if (present(k) && weak[idx(k)] &&
-          distanceToArm(raw, kArms[1 - side], present, p(k)) <= params_.duplicate_m)
+          distanceToArm(raw, reason, kArms[1 - side], p(k)) <= params_.duplicate_m)
         found[idx(k)] = static_cast<int>(Implausible::kDuplicate);
   // An elbow or hand of each arm at the same place: the one its own arm holds worse goes
   // (both when neither is held by its parent).
@@ -355,14 +358,11 @@ void PlausibilityGate::checkDuplicates(const Skeleton3D& raw,
 void PlausibilityGate::markEndsHold(const Skeleton3D& raw,
                                     const std::array<int, kNumKeypoints>& reason) {
   if (!params_.duplicate_ends_hold) return;
-  const auto accepted = [&](Keypoint k) {
-    return raw.points[idx(k)].valid && reason[idx(k)] == kNone;
-  };
   for (int side = 0; side < 2; ++side)
     for (Keypoint k : {kArms[side][1], kArms[side][2]})
       if (raw.points[idx(k)].valid && reason[idx(k)] == static_cast<int>(Implausible::kDuplicate))
-        ends_hold_[idx(k)] = distanceToArm(raw, kArms[1 - side], accepted,
-                                           raw.points[idx(k)].p_R) <= params_.duplicate_m;
+        ends_hold_[idx(k)] = distanceToArm(raw, reason, kArms[1 - side], raw.points[idx(k)].p_R) <=
+                             params_.duplicate_m;
 }
 
 // A reference is given up — after reacquire_s, or after reacquire_frames speed rejections in

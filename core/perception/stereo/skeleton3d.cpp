@@ -173,11 +173,16 @@ SkeletonFilter::SkeletonFilter(const Skeleton3DParams& params)
 
 void SkeletonFilter::reset() {
   started_ = false;
-  release_.fill(false);
   for (auto& tr : tracks_) {
     tr.count = tr.next = 0;
     tr.has_output = false;
   }
+}
+
+void SkeletonFilter::release(int k) {
+  Track& tr = tracks_[k];
+  tr.has_output = false;
+  tr.count = tr.next = 0;
 }
 
 // The track's output at time t from its window (skeleton3d.hpp: Temporal).
@@ -222,14 +227,13 @@ void SkeletonFilter::update(const Skeleton3D& raw, Skeleton3D& filtered,
       tr.has_output = true;
       tr.last_measured_t = t;
       status[k] = KeypointStatus::kMeasured;
-    } else if (tr.has_output && t - tr.last_measured_t <= hold_ && !release_[k]) {
+    } else if (tr.has_output && t - tr.last_measured_t <= hold_) {
       status[k] = KeypointStatus::kHeld;
     } else {
       tr.has_output = false;
       tr.count = tr.next = 0;
       status[k] = KeypointStatus::kLost;
     }
-    release_[k] = false;
     filtered.points[k].valid = status[k] != KeypointStatus::kLost;
     filtered.points[k].p_R = filtered.points[k].valid ? tr.output : Eigen::Vector3d::Zero();
   }

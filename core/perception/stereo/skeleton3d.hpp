@@ -121,8 +121,8 @@ class SkeletonFilter {
   void updateEmpty(double t, Skeleton3D& filtered,
                    std::array<KeypointStatus, kNumKeypoints>& status);
   void reset();
-  // Ends keypoint k's hold at the next update: not measured there, it is lost, not held.
-  void release(int k) { release_[k] = true; }
+  // Ends keypoint k's hold now: not measured at the next update, it is lost, not held.
+  void release(int k);
 
  private:
   struct Track {
@@ -140,7 +140,6 @@ class SkeletonFilter {
   bool started_ = false;
   double last_t_ = 0.0;
   std::array<Track, kNumKeypoints> tracks_;
-  std::array<bool, kNumKeypoints> release_{};
 };
 
 // Step 4. Clears and fills `obstacles` (capacity reserved by the caller keeps it allocation
